@@ -206,9 +206,11 @@ def test_lofted_solid_valid_and_volume(kw):
     assert volume < unmodified
 
 
-def test_part_features_rejected():
-    g = _gear(crowning=0.01, bore=8.0)
-    with pytest.raises(GearError, match="part features with lead modifications"):
+def test_herringbone_half_too_short_for_end_relief_rejected():
+    # each herringbone half is modified over its own width (b / 2 here): an end relief
+    # longer than half of that is refused, naming the parameter
+    g = _gear(helix_angle=20.0, end_relief=0.01, end_relief_length=8.0, herringbone=True)
+    with pytest.raises(GearError, match="end_relief_length"):
         gearcad.solid.gear_solid(g)
 
 

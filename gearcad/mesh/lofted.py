@@ -29,26 +29,37 @@ import math
 import manifold3d as m3d
 import numpy as np
 
-from gearcad.errors import GearError
-from gearcad.lofted_sections import expected_volume, section_at, smooth_zones
-from gearcad.mesh.build import MeshDesign, check_tolerance, part_name
+from gearcad.errors import GearError, require, require_finite
+from gearcad.lofted_sections import (
+    lead_blocks,
+    outline_at_height,
+    section_at,
+    smooth_zones,
+    teeth_volume,
+)
+from gearcad.mesh import parts
+from gearcad.mesh.build import (
+    CLEANUP_TOLERANCE,
+    HERRINGBONE_CORE_DEPTH,
+    MeshDesign,
+    check_tolerance,
+    part_name,
+)
+from gearcad.mesh.extrude import prism
 from gearcad.mesh.sampling import sample_segment_chords
 
 _MAX_LEVELS = 4000
 
 
 def _supported(gear) -> None:
-    spec, f = gear.spec, gear.features
-    if getattr(spec, "internal", False):
-        raise GearError("lead modifications on internal gears are not supported in meshes "
-                        "yet", "internal", True, "an external gear with lead modifications")
-    used = [k for k in ("bore", "hex_bore", "d_flat", "hub_diameter", "web_thickness",
-                        "set_screw", "keyway", "lightening_holes", "tooth_chamfer",
-                        "herringbone") if getattr(f, k, None)]
-    if used:
-        raise GearError("part features with lead modifications are not supported yet "
-                        f"({', '.join(used)})", used[0], getattr(f, used[0]),
-                        "no part features on a gear with lead modifications")
+    f = gear.features
+    if getattr(f, "tooth_round", None):
+        raise GearError("a tooth round with lead modifications is not meshed yet",
+                        "tooth_round", f.tooth_round, "0 with lead modifications (use "
+                        "tooth_chamfer)")
+    if getattr(gear.spec, "internal", False) and f.herringbone and f.herringbone_gap:
+        raise GearError("a herringbone gap on an internal gear with lead modifications is not "
+                        "meshed", "herringbone_gap", f.herringbone_gap, "0 for internal gears")
 
 
 def modification_turn(spec, z: np.ndarray) -> np.ndarray:
@@ -74,12 +85,12 @@ def _derivative_bounds(spec, zones, b: float) -> tuple[float, float]:
     return 1.1 * d1, 1.1 * d2
 
 
-def _parameters(gear, b: float, chord: float, longest: float) -> list[np.ndarray]:
+def _parameters(spec, b: float, chord: float, longest: float) -> list[np.ndarray]:
     """Per pattern segment: the union of the chord parameters of the sections at the face
-    ends and mid-face."""
+    ends and mid-face (``spec``: the block's, its face width ``b``)."""
     out = []
-    sections = [gear.outline_at(z) for z in (-b / 2, 0.0, b / 2)]
-    for j in range(len(gear.outline.pattern)):
+    sections = [spec.outline_at(z) for z in (-b / 2, 0.0, b / 2)]
+    for j in range(len(spec.outline.pattern)):
         params = [sample_segment_chords(ol.pattern[j], chord, longest) for ol in sections]
         s = np.unique(np.concatenate(params))
         keep = np.concatenate([[True], np.diff(s) > 1e-9])
@@ -87,21 +98,16 @@ def _parameters(gear, b: float, chord: float, longest: float) -> list[np.ndarray
     return out
 
 
-def build_lofted_mesh(gear, tolerance: float, bottom_chamfer: float = 0.0,
-                      ) -> tuple[m3d.Manifold, MeshDesign]:
-    """The mesh of a gear with lead modifications (z = 0 .. b) and its design record;
-    ``tolerance`` the chord tolerance (mm). No part features or chamfers yet (GearError)."""
-    spec = gear.spec
-    _supported(gear)
-    if bottom_chamfer:
-        raise GearError("a bottom chamfer with lead modifications is not supported yet",
-                        "bottom_chamfer", bottom_chamfer, "0 with lead modifications")
-    tol = check_tolerance(tolerance, spec.normal_module)
-    b = float(spec.face_width)
+def _rate(spec) -> float:
+    """Section turn per mm of height: +2 tan(beta) / d for a right hand (rad/mm)."""
     rate = 2.0 * math.tan(spec.beta) / spec.pitch_diameter
-    if spec.hand == "left":
-        rate = -rate
-    tip_r = spec.reference_tip_diameter / 2.0
+    return -rate if spec.hand == "left" else rate
+
+
+def _plan_levels(spec, b: float, tol: float, reach: float):
+    """Level spacing and chord sampling of one block (``spec`` its sections, height ``b``)
+    with the fewest points; returns (levels, params, chord, flank error bound)."""
+    rate = _rate(spec)
     zones = smooth_zones(spec, b)
     d1, d2 = _derivative_bounds(spec, zones, b)
     longest_zone = max(z1 - z0 for z0, z1 in zones)
@@ -109,29 +115,38 @@ def build_lofted_mesh(gear, tolerance: float, bottom_chamfer: float = 0.0,
     for nd in range(1, _MAX_LEVELS):
         dz = longest_zone / nd
         dth = (abs(rate) + d1) * dz
-        second = tip_r * (dth**2 / 8 + dth**3 / 48) + tip_r * d2 * dz**2 / 8
+        second = reach * (dth**2 / 8 + dth**3 / 48) + reach * d2 * dz**2 / 8
         rest = tol - second
         if rest < 0.2 * tol:
             continue
         chord = 0.5 * rest
         longest = 4.0 * 0.98 * (rest - chord) / dth if dth > 0 else math.inf
-        count = sum(len(p) for p in _parameters(gear, b, chord, longest))
+        count = sum(len(p) for p in _parameters(spec, b, chord, longest))
         cost = count * nd
         if best is None or cost < best[0]:
-            best = (cost, nd, chord, longest, second)
+            best = (cost, nd, chord, longest)
         if rest > 0.97 * tol or dth == 0:
             break
     if best is None:
         raise GearError("no level spacing keeps the lofted mesh within the tolerance",
                         "tolerance", tol, "a larger tolerance")
-    _, nd, chord, longest, _ = best
-    params = _parameters(gear, b, chord, longest)
+    _, nd, chord, longest = best
+    params = _parameters(spec, b, chord, longest)
     levels = np.unique(np.concatenate([np.linspace(z0, z1, max(1, math.ceil(
         nd * (z1 - z0) / longest_zone - 1e-9)) + 1) for z0, z1 in zones]))
-    sections = []
-    lengths = []
+    sections, lengths = _sections(spec, b, levels, params, rate)
+    dz_max = float(np.diff(levels).max())
+    dth = (abs(rate) + d1) * dz_max
+    flank = (chord + max(lengths) * dth / 4 + reach * (dth**2 / 8 + dth**3 / 48)
+             + reach * d2 * dz_max**2 / 8)
+    return levels, sections, chord, flank
+
+
+def _sections(spec, b, levels, params, rate) -> tuple[list[np.ndarray], list[float]]:
+    """The sampled (twisted) closed sections at ``levels`` and their longest chords."""
+    sections, lengths = [], []
     for z in levels:
-        ol = section_at(gear, z, b)
+        ol = section_at(spec, z, b)
         pitch = np.vstack([seg.points(s[:-1]) for seg, s in zip(ol.pattern, params,
                                                                  strict=True)])
         copies = []
@@ -142,35 +157,209 @@ def build_lofted_mesh(gear, tolerance: float, bottom_chamfer: float = 0.0,
         loop = np.vstack(copies)
         lengths.append(float(np.hypot(*np.diff(np.vstack([loop, loop[:1]]), axis=0).T).max()))
         sections.append(loop)
-    dz_max = float(np.diff(levels).max())
-    dth = (abs(rate) + d1) * dz_max
-    flank = (chord + max(lengths) * dth / 4 + tip_r * (dth**2 / 8 + dth**3 / 48)
-             + tip_r * d2 * dz_max**2 / 8)
-    manifold = lofted_prism(sections, levels)
+    return sections, lengths
+
+
+def build_lofted_mesh(gear, tolerance: float, bottom_chamfer: float = 0.0,
+                      ) -> tuple[m3d.Manifold, MeshDesign]:
+    """The mesh of a gear with lead modifications (z = 0 .. b) and its design record;
+    ``tolerance`` the chord tolerance (mm); ``bottom_chamfer`` the printing preset's extra
+    45 degree tip chamfer on the bottom face (mm).
+
+    Internal gears: the ring between the rim circle and the lofted tooth boundary.
+    Herringbone: each half modified over its own width, the upper half the mirror image of
+    the lower (:mod:`gearcad.lofted_sections`); a gap gets the unmodified mesh's core.
+    Part features: manifold3d booleans with the cutters of :mod:`gearcad.mesh.build`; the
+    chamfers' removed volume integrates the modified sections' area outside the cone."""
+    spec = gear.spec
+    _supported(gear)
+    tol = check_tolerance(tolerance, spec.normal_module)
+    blocks = lead_blocks(gear)
+    b, h = blocks.face_width, blocks.height
+    internal = bool(getattr(spec, "internal", False))
+    reach = max(spec.reference_tip_diameter, spec.reference_root_diameter) / 2.0
+    levels, sections, chord, flank = _plan_levels(blocks.spec, h, tol, reach)
+    divisions = len(levels) - 1
+    teeth = teeth_volume(gear)
+    if internal:
+        sections = [s[::-1] for s in sections]  # the ring's material on the left
+    fixed = [parts.circle(float(spec.rim_outer_diameter()) / 2.0, tol)] if internal else []
+    built = ["lead modification"]
+    gap_core = None
+    if not blocks.herringbone:
+        body = lofted_prism(sections, levels, fixed)
+    elif not blocks.gap:
+        body = lofted_prism(sections + sections[-2::-1],
+                            np.concatenate([levels, b - levels[-2::-1]]), fixed)
+        built.append("herringbone")
+    else:
+        lower = lofted_prism(sections, levels)
+        upper = lofted_prism(sections[::-1], b - levels[::-1])
+        core_r = spec.reference_root_diameter / 2.0 - HERRINGBONE_CORE_DEPTH * spec.normal_module
+        overlap = min(0.5 * h, spec.normal_module)
+        core = prism([parts.circle(core_r, tol)], h - overlap, b - h + overlap)
+        body = m3d.Manifold.batch_boolean([lower, upper, core], m3d.OpType.Add)
+        gap_core = math.pi * core_r**2 * blocks.gap
+        built.append(f"herringbone gap {blocks.gap:g}")
+    if internal:
+        rim_r = float(spec.rim_outer_diameter()) / 2.0
+        design = MeshDesign(name="internal-" + part_name(gear)[len("gear-"):] + "-lead-modified",
+                            tolerance=tol, flank_error=flank, chord_tolerance=chord,
+                            twist_divisions=divisions,
+                            volume=math.pi * rim_r**2 * b - teeth, volume_slack=0.0, genus=1,
+                            features=("internal", *built))
+        return body, design
+    body, volume, slack, genus, more = _with_features(gear, body, tol, bottom_chamfer)
+    if more or gap_core is not None:
+        body = body.set_tolerance(CLEANUP_TOLERANCE)
+        flank += CLEANUP_TOLERANCE
     design = MeshDesign(name=part_name(gear) + "-lead-modified", tolerance=tol,
                         flank_error=flank, chord_tolerance=chord,
-                        twist_divisions=len(levels) - 1, volume=expected_volume(gear, b),
-                        volume_slack=0.0, genus=0, features=("lead modification",))
-    return manifold, design
+                        twist_divisions=divisions, volume=teeth + (gap_core or 0.0) + volume,
+                        volume_slack=slack, genus=genus, features=(*built, *more))
+    return body, design
 
 
-def lofted_prism(sections: list[np.ndarray], levels: np.ndarray) -> m3d.Manifold:
-    """The solid between corresponding closed counter-clockwise sections (each (N, 2), the
-    same N) at heights ``levels`` (mm): quads split into two triangles, plane caps."""
+def _with_features(gear, body: m3d.Manifold, tol: float, bottom_chamfer: float):
+    """Hubs, bore, web, lightening holes, set screws and chamfers as the unmodified mesh
+    (:func:`gearcad.mesh.build.build_gear_mesh`) makes them. Returns (body, volume added,
+    volume slack, genus, what was built)."""
+    spec, feats = gear.spec, gear.features
+    b = float(spec.face_width)
+    m_n = spec.normal_module
+    tip_r = spec.reference_tip_diameter / 2.0
+    root_r = spec.reference_root_diameter / 2.0
+    volume, slack, genus, built = 0.0, 0.0, 0, []
+    hole = parts.hole_region(feats, tol)
+    z_lo, z_hi = 0.0, b
+    if feats.hub_diameter and feats.hub_length > 0:
+        hub_r = feats.hub_diameter / 2.0
+        hubs = []
+        if feats.hub_side in ("top", "both"):
+            hubs.append(prism([parts.circle(hub_r, tol)], b, b + feats.hub_length))
+            z_hi = b + feats.hub_length
+        if feats.hub_side in ("bottom", "both"):
+            hubs.append(prism([parts.circle(hub_r, tol)], -feats.hub_length, 0.0))
+            z_lo = -feats.hub_length
+        body = m3d.Manifold.batch_boolean([body, *hubs], m3d.OpType.Add)
+        volume += math.pi * hub_r**2 * feats.hub_length * len(hubs)
+        built.append(f"hub {feats.hub_side}")
+    cutters: list[m3d.Manifold] = []
+    if hole is not None:
+        cutters.append(hole.section.extrude(z_hi - z_lo + 2.0).translate((0, 0, z_lo - 1.0)))
+        volume -= hole.area * (z_hi - z_lo)
+        genus += 1
+        built.append(f"bore {hole.kind}")
+    if feats.web_thickness is not None:
+        boss, rim = parts.web_geometry(feats, hole, 2.0 * root_r, m_n)
+        ring = [parts.circle(rim, tol), parts.circle(boss, tol)[::-1]]
+        depth = (b - feats.web_thickness) / 2.0
+        cutters.append(prism(ring, -1.0, depth))
+        cutters.append(prism(ring, b - depth, b + 1.0))
+        volume -= math.pi * (rim**2 - boss**2) * 2.0 * depth
+        built.append(f"web {feats.web_thickness:g}")
+        if feats.lightening_holes:
+            n = int(feats.lightening_holes)
+            rc, rl = parts.lightening_layout(n, boss, rim)
+            for k in range(n):
+                a = (k + 0.5) * 2.0 * math.pi / n
+                c = (rc * math.cos(a), rc * math.sin(a))
+                cutters.append(prism([parts.circle(rl, tol, c)], -1.0, b + 1.0))
+            volume -= n * math.pi * rl**2 * feats.web_thickness
+            genus += n
+            built.append(f"lightening holes {n}")
+    if feats.set_screw:
+        if not (feats.hub_diameter and feats.hub_length > 0):
+            raise GearError("set_screw needs a hub (hub_diameter and hub_length)", "set_screw",
+                            feats.set_screw, "a hub")
+        if hole is None:
+            raise GearError("set_screw needs a bore", "set_screw", feats.set_screw, "a bore")
+        rs = feats.set_screw / 2.0
+        require(feats.set_screw < feats.hub_length, "set_screw", feats.set_screw,
+                f"must be < hub_length {feats.hub_length:g} mm")
+        hub_r = feats.hub_diameter / 2.0
+        sides = ("top", "bottom") if feats.hub_side == "both" else (feats.hub_side,)
+        for side in sides:  # one radial hole along +x at mid-length of each hub
+            zc = b + feats.hub_length / 2.0 if side == "top" else -feats.hub_length / 2.0
+            cutters.append(m3d.CrossSection([parts.circle(rs, tol)]).extrude(hub_r + 1.0)
+                           .rotate((0.0, 90.0, 0.0)).translate((0.0, 0.0, zc)))
+            volume -= parts.set_screw_volume(hole, hub_r, rs)
+            genus += 1
+        built.append(f"set screw {feats.set_screw:g} x{len(sides)}")
+    chamfers = []
+    if feats.tooth_chamfer:
+        chamfers += [(feats.tooth_chamfer, 0.0, True), (feats.tooth_chamfer, b, False)]
+    if bottom_chamfer:
+        require(require_finite("bottom_chamfer", bottom_chamfer) > 0, "bottom_chamfer",
+                bottom_chamfer, "must be >= 0 mm")
+        if not feats.tooth_chamfer or bottom_chamfer > feats.tooth_chamfer:
+            chamfers = [c for c in chamfers if not c[2]] + [(bottom_chamfer, 0.0, True)]
+    for size, zf, down in chamfers:
+        require(size < tip_r - root_r, "tooth_chamfer", size,
+                f"must be < the tooth depth {tip_r - root_r:.4g} mm")
+        cutters.append(parts.chamfer_cutter(tip_r, size, zf, down, tol))
+        v = _chamfer_volume(gear, tip_r, size, down, tol / 20.0)
+        volume -= v
+        slack += 0.01 * v
+        built.append(f"chamfer {size:g} {'bottom' if down else 'top'}")
+    if cutters:
+        body = body - m3d.Manifold.batch_boolean(cutters, m3d.OpType.Add)
+    return body, volume, slack, genus, built
+
+
+def _chamfer_volume(gear, tip_radius: float, size: float, bottom: bool,
+                    tolerance: float) -> float:
+    """Volume (mm^3) a 45 degree tip chamfer of ``size`` removes from the bottom (or top)
+    face of the modified teeth: the integral over the chamfer height of the area of the
+    section at that height outside the cone's radius (6-point Gauss)."""
+    b = float(gear.spec.face_width)
+    x, w = np.polynomial.legendre.leggauss(6)
+    heights = 0.5 * size * (x + 1.0)
+    areas = []
+    for hz in heights:
+        ol = outline_at_height(gear, hz - b / 2 if bottom else b / 2 - hz)
+        cs = m3d.CrossSection([ol.sample(tolerance)])
+        disk = m3d.CrossSection([parts.circle(tip_radius - size + hz, tolerance)])
+        areas.append((cs - disk).area())
+    return float(0.5 * size * np.dot(w, areas))
+
+
+def lofted_prism(sections: list[np.ndarray], levels: np.ndarray,
+                 fixed: list[np.ndarray] | tuple = ()) -> m3d.Manifold:
+    """The solid between corresponding closed sections (each (N, 2), the same N, the
+    material on their left) at heights ``levels`` (mm): quads split into two triangles,
+    plane caps; ``fixed`` loops (material on their left, e.g. an internal gear's rim circle)
+    run straight from the first level to the last."""
     n = len(sections[0])
     k_count = len(levels)
-    verts = np.vstack([np.column_stack([s, np.full(n, z)]) for s, z in zip(sections, levels,
-                                                                           strict=True)])
+    verts = [np.column_stack([s, np.full(n, z)]) for s, z in zip(sections, levels, strict=True)]
     i = np.arange(n)
     j = (i + 1) % n
     sides = []
     for k in range(k_count - 1):
         a, b_, c, d = k * n + i, k * n + j, (k + 1) * n + j, (k + 1) * n + i
         sides += [np.stack([a, b_, c], 1), np.stack([a, c, d], 1)]
-    bottom = np.asarray(m3d.triangulate([sections[0]]), dtype=np.int64)[:, ::-1]
-    top = np.asarray(m3d.triangulate([sections[-1]]), dtype=np.int64) + (k_count - 1) * n
-    tris = np.vstack([*sides, bottom, top]).astype(np.uint64)
-    return m3d.Manifold(m3d.Mesh64(np.ascontiguousarray(verts), np.ascontiguousarray(tris)))
+    base = k_count * n
+    bottom_idx, top_idx = [], []
+    for loop in fixed:
+        m = len(loop)
+        verts += [np.column_stack([loop, np.full(m, levels[0])]),
+                  np.column_stack([loop, np.full(m, levels[-1])])]
+        ii = np.arange(m)
+        jj = (ii + 1) % m
+        a, b_, c, d = base + ii, base + jj, base + m + jj, base + m + ii
+        sides += [np.stack([a, b_, c], 1), np.stack([a, c, d], 1)]
+        bottom_idx.append(base + ii)
+        top_idx.append(base + m + ii)
+        base += 2 * m
+    polys = [np.asarray(f, dtype=float) for f in fixed]
+    bottom_map = np.concatenate(bottom_idx + [np.arange(n)])
+    top_map = np.concatenate(top_idx + [(k_count - 1) * n + np.arange(n)])
+    bottom = bottom_map[np.asarray(m3d.triangulate(polys + [sections[0]]), dtype=np.int64)]
+    top = top_map[np.asarray(m3d.triangulate(polys + [sections[-1]]), dtype=np.int64)]
+    tris = np.vstack([*sides, bottom[:, ::-1], top]).astype(np.uint64)
+    return m3d.Manifold(m3d.Mesh64(np.ascontiguousarray(np.vstack(verts)),
+                                   np.ascontiguousarray(tris)))
 
 
 __all__ = ["build_lofted_mesh", "lofted_prism", "modification_turn"]

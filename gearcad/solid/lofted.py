@@ -26,8 +26,10 @@ The volume is checked against the integral of ``outline_at(z).area()`` over the 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
+from types import SimpleNamespace
 
 import numpy as np
 from OCP.Geom import Geom_BSplineCurve, Geom_BSplineSurface
@@ -37,12 +39,23 @@ from OCP.TopAbs import TopAbs_FORWARD, TopAbs_REVERSED
 from OCP.TopoDS import TopoDS_Face, TopoDS_Solid, TopoDS_Wire
 
 from gearcad.errors import GearError
-from gearcad.lofted_sections import expected_volume, section_at, smooth_zones
-from gearcad.solid.body import face_width, twist_rate
+from gearcad.lofted_sections import (
+    LeadBlocks,
+    expected_volume,
+    lead_blocks,
+    outline_at_height,
+    section_at,
+    smooth_zones,
+    teeth_volume,
+)
+from gearcad.solid.body import GROOVE_DEPTH, face_width, rim_diameter, tooth_zones, twist_rate
 from gearcad.solid.check import check_solid
+from gearcad.solid.cuts import apply_cuts
 from gearcad.solid.edges import int_array, make_vertex, point_array, real_array, step_transform
+from gearcad.solid.features import plan_features
 from gearcad.solid.fit import basis_matrix, fit_segment, full_knots
-from gearcad.solid.profile import EDGE_TOLERANCE
+from gearcad.solid.profile import EDGE_TOLERANCE, circle_loop
+from gearcad.solid.stack import LoopDef, Zone, build_stack, stack_volume
 from gearcad.solid.sweep import LevelLoop, ShellBuilder, _line2d
 
 #: largest distance (mm) of the lofted flank surfaces from the exact modified flanks
@@ -74,19 +87,11 @@ class LoftedSurfaces:
 
 
 def _supported(gear) -> None:
-    spec, f = gear.spec, gear.features
-    if getattr(spec, "internal", False):
-        raise GearError("lead modifications on internal gears are not supported in solids "
-                        "yet", "internal", True, "an external gear with lead modifications")
-    used = [k for k in ("bore", "hex_bore", "d_flat", "hub_diameter", "web_thickness",
-                        "set_screw") if getattr(f, k, None)]
-    for k in ("keyway", "lightening_holes", "tooth_chamfer", "herringbone"):
-        if getattr(f, k, None):
-            used.append(k)
-    if used:
-        raise GearError("part features with lead modifications are not supported yet "
-                        f"({', '.join(used)})", used[0], getattr(f, used[0]),
-                        "no part features on a gear with lead modifications")
+    f = gear.features
+    if getattr(f, "tooth_round", None):
+        raise GearError("a tooth round with lead modifications is not supported yet",
+                        "tooth_round", f.tooth_round, "0 with lead modifications (use "
+                        "tooth_chamfer)")
 
 
 def _v_knots(zones: list[tuple[float, float]], per_zone: int) -> np.ndarray:
@@ -122,8 +127,8 @@ def _rotate(points: np.ndarray, angle: float) -> np.ndarray:
 class _Sections:
     """Exact twisted pattern segments at solid heights z (cached outlines)."""
 
-    def __init__(self, gear, b: float) -> None:
-        self.gear, self.b, self.rate = gear, b, twist_rate(gear.spec)
+    def __init__(self, spec, b: float) -> None:
+        self.gear, self.b, self.rate = spec, b, twist_rate(spec)
         self.cache: dict[float, object] = {}
 
     def outline(self, z: float):
@@ -171,11 +176,11 @@ def _u_poles(pts: np.ndarray, ends: np.ndarray, ders: np.ndarray, fit) -> np.nda
 def lofted_surfaces(gear, tolerance: float = LOFT_TOLERANCE) -> LoftedSurfaces:
     """Fit the pattern's surfaces (see the module docstring); GearError if the deviation
     cannot be brought within ``tolerance`` mm."""
-    spec = gear.spec
+    spec = lead_blocks(gear).spec  # a herringbone half: its own face width
     b = face_width(spec)
-    sections = _Sections(gear, b)
+    sections = _Sections(spec, b)
     zones = smooth_zones(spec, b)
-    pattern = gear.outline.pattern
+    pattern = spec.outline.pattern
     n_seg = len(pattern)
     # u knots: fit of the most modified section (a face end) and of mid-face, the finer one
     u_knot_vectors, u_fits = [], []
@@ -219,7 +224,7 @@ def lofted_surfaces(gear, tolerance: float = LOFT_TOLERANCE) -> LoftedSurfaces:
         dev = _deviation(sections, poles_all, u_knot_vectors, tv, zones, per_zone)
         if dev <= tolerance:
             return LoftedSurfaces(tuple(poles_all), tuple(u_knot_vectors), tv, dev, b,
-                                  gear.outline.repeats, gear.outline.step_angle)
+                                  spec.outline.repeats, spec.outline.step_angle)
         if per_zone >= _MAX_V_SPANS:
             raise GearError(f"the lofted flanks deviate {dev * 1e3:.3g} um from the exact "
                             "modified flanks", "lead_modification", dev,
@@ -263,59 +268,132 @@ def _curve(poles: np.ndarray, t: np.ndarray, degree: int) -> Geom_BSplineCurve:
     return Geom_BSplineCurve(point_array(poles), real_array(k), int_array(m), degree)
 
 
+class _Shell:
+    """Faces of a lead-modified body sharing their edges (lateral blocks, rims, caps)."""
+
+    def __init__(self) -> None:
+        self.shell = ShellBuilder()
+
+    def block(self, ls: LoftedSurfaces, z0: float, mirrored: bool, outside: bool,
+              bottom: LevelLoop | None = None) -> tuple[LevelLoop, LevelLoop]:
+        """The lateral faces of one block placed at z0 .. z0 + h (``mirrored``: upside down,
+        the section at z0 + h - z of the fitted block); ``outside``: the material lies outside
+        the loop (an internal gear's ring); ``bottom``: a level whose edges the block starts
+        from (shared). Returns the bottom and top levels."""
+        h, tv = ls.b, ls.v_knots
+        shell = self.shell
+        bld = shell.builder
+        n_seg = len(ls.poles)
+        if mirrored:
+            tv = z0 + h - tv[::-1]
+        else:
+            tv = z0 + tv
+        templates = []
+        for poles, tu in zip(ls.poles, ls.u_knots, strict=True):
+            p = poles.copy()
+            if mirrored:
+                p = p[:, ::-1].copy()
+                p[..., 2] = z0 + h - p[..., 2]
+            else:
+                p[..., 2] += z0
+            templates.append((_surface(p, tu, tv), _curve(p[:, 0], tu, U_DEGREE),
+                              _curve(p[:, -1], tu, U_DEGREE), _curve(p[0], tv, V_DEGREE)))
+        entries = [(k, j) for k in range(ls.repeats) for j in range(n_seg)]
+        trsfs = [None] + [step_transform(k * ls.step_angle, (0.0, 0.0))
+                          for k in range(1, ls.repeats)]
+
+        def moved(geom, k):
+            return geom if trsfs[k] is None else geom.Transformed(trsfs[k])
+
+        n = len(entries)
+        bottom_v = list(bottom.vertices) if bottom is not None else []
+        top_v, sides = [], []
+        for i, (k, j) in enumerate(entries):
+            side = moved(templates[j][3], k)
+            p0, p1 = side.Value(side.FirstParameter()), side.Value(side.LastParameter())
+            if bottom is None:
+                bottom_v.append(make_vertex(p0))
+            top_v.append(make_vertex(p1))
+            sides.append(shell._edge(side, bottom_v[i], top_v[i]))
+        bottoms = list(bottom.edges) if bottom is not None else [
+            shell._edge(moved(templates[j][1], k), bottom_v[i], bottom_v[(i + 1) % n])
+            for i, (k, j) in enumerate(entries)]
+        tops = [shell._edge(moved(templates[j][2], k), top_v[i], top_v[(i + 1) % n])
+                for i, (k, j) in enumerate(entries)]
+        v0, v1 = float(tv[0]), float(tv[-1])
+        for i, (k, j) in enumerate(entries):
+            nxt = (i + 1) % n
+            face = TopoDS_Face()
+            bld.MakeFace(face, moved(templates[j][0], k), EDGE_TOLERANCE)
+            wire = TopoDS_Wire()
+            bld.MakeWire(wire)
+            bld.Add(wire, bottoms[i].Oriented(TopAbs_FORWARD))
+            bld.Add(wire, sides[nxt].Oriented(TopAbs_FORWARD))
+            bld.Add(wire, tops[i].Oriented(TopAbs_REVERSED))
+            bld.Add(wire, sides[i].Oriented(TopAbs_REVERSED))
+            wire.Closed(True)
+            bld.Add(face, wire)
+            for edge, pc in ((bottoms[i], _line2d(0.0, v0, 1.0, 0.0)),
+                             (tops[i], _line2d(0.0, v1, 1.0, 0.0)),
+                             (sides[i], _line2d(0.0, 0.0, 0.0, 1.0)),
+                             (sides[nxt], _line2d(1.0, 0.0, 0.0, 1.0))):
+                bld.UpdateEdge(edge, pc, face, EDGE_TOLERANCE)
+            shell.faces.append(face.Reversed() if outside else face)
+        return (LevelLoop(None, outside, 0.0, v0, bottoms, bottom_v),
+                LevelLoop(None, outside, 0.0, v1, tops, top_v))
+
+
+def _teeth_levels(sh: _Shell, ls: LoftedSurfaces, blocks: LeadBlocks, outside: bool
+                  ) -> list[tuple[LevelLoop, LevelLoop]]:
+    """The lateral faces of the teeth: one block, or a herringbone's two (sharing the
+    mid-plane edges when there is no gap). Returns (bottom, top) levels per block."""
+    lower = sh.block(ls, 0.0, False, outside)
+    if not blocks.herringbone:
+        return [lower]
+    b = blocks.face_width
+    shared = lower[1] if not blocks.gap else None
+    upper = sh.block(ls, b - ls.b, True, outside, bottom=shared)
+    return [lower, upper]
+
+
 def lofted_body(gear, surfaces: LoftedSurfaces | None = None) -> TopoDS_Solid:
-    """The closed solid from the lofted surfaces: the pattern's faces, their rotated copies
-    for the other teeth, and the two plane caps; edges shared by construction."""
+    """The closed solid of the teeth from the lofted surfaces (no bore, hub or web): the
+    pattern's faces, their rotated copies for the other teeth, the plane caps; a herringbone's
+    two halves (its gap a groove cylinder, :data:`gearcad.solid.body.GROOVE_DEPTH` m_n inside
+    the root); an internal gear's ring out to its rim. Edges shared by construction."""
+    blocks = lead_blocks(gear)
     ls = lofted_surfaces(gear) if surfaces is None else surfaces
-    b, tv = ls.b, ls.v_knots
-    shell = ShellBuilder()
-    bld = shell.builder
-    n_seg = len(ls.poles)
-    templates = []
-    for poles, tu in zip(ls.poles, ls.u_knots, strict=True):
-        templates.append((_surface(poles, tu, tv), _curve(poles[:, 0], tu, U_DEGREE),
-                          _curve(poles[:, -1], tu, U_DEGREE), _curve(poles[0], tv, V_DEGREE)))
-    entries = [(k, j) for k in range(ls.repeats) for j in range(n_seg)]
-    trsfs = [None] + [step_transform(k * ls.step_angle, (0.0, 0.0)) for k in range(1, ls.repeats)]
-
-    def moved(geom, k):
-        return geom if trsfs[k] is None else geom.Transformed(trsfs[k])
-
-    n = len(entries)
-    bottom_v, top_v, sides = [], [], []
-    for k, j in entries:
-        side = moved(templates[j][3], k)
-        p0, p1 = side.Value(side.FirstParameter()), side.Value(side.LastParameter())
-        v0, v1 = make_vertex(p0), make_vertex(p1)
-        bottom_v.append(v0)
-        top_v.append(v1)
-        sides.append(shell._edge(side, v0, v1))
-    bottoms, tops = [], []
-    for i, (k, j) in enumerate(entries):
-        nxt = (i + 1) % n
-        bottoms.append(shell._edge(moved(templates[j][1], k), bottom_v[i], bottom_v[nxt]))
-        tops.append(shell._edge(moved(templates[j][2], k), top_v[i], top_v[nxt]))
-    for i, (k, j) in enumerate(entries):
-        nxt = (i + 1) % n
-        face = TopoDS_Face()
-        bld.MakeFace(face, moved(templates[j][0], k), EDGE_TOLERANCE)
-        wire = TopoDS_Wire()
-        bld.MakeWire(wire)
-        bld.Add(wire, bottoms[i].Oriented(TopAbs_FORWARD))
-        bld.Add(wire, sides[nxt].Oriented(TopAbs_FORWARD))
-        bld.Add(wire, tops[i].Oriented(TopAbs_REVERSED))
-        bld.Add(wire, sides[i].Oriented(TopAbs_REVERSED))
-        wire.Closed(True)
-        bld.Add(face, wire)
-        for edge, pc in ((bottoms[i], _line2d(0.0, 0.0, 1.0, 0.0)),
-                         (tops[i], _line2d(0.0, b, 1.0, 0.0)),
-                         (sides[i], _line2d(0.0, 0.0, 0.0, 1.0)),
-                         (sides[nxt], _line2d(1.0, 0.0, 0.0, 1.0))):
-            bld.UpdateEdge(edge, pc, face, EDGE_TOLERANCE)
-        shell.faces.append(face)
-    shell.cap([LevelLoop(None, False, 0.0, 0.0, bottoms, bottom_v)], [], up=False)
-    shell.cap([LevelLoop(None, False, 0.0, b, tops, top_v)], [], up=True)
+    internal = bool(getattr(gear.spec, "internal", False))
+    sh = _Shell()
+    levels = _teeth_levels(sh, ls, blocks, internal)
+    shell = sh.shell
+    bottom, top = levels[0][0], levels[-1][1]
+    if internal:
+        rim = shell.loop_level(circle_loop(rim_diameter(gear) / 2), False, 0.0)
+        rim_top = shell.sweep_loop(rim, blocks.face_width, 0.0)
+        if blocks.gap:
+            raise GearError("a herringbone gap on an internal gear with lead modifications is "
+                            "not supported", "herringbone_gap", blocks.gap,
+                            "0 for internal gears")
+        shell.cap([rim], [bottom], up=False)
+        shell.cap([rim_top], [top], up=True)
+        return shell.solid()
+    shell.cap([bottom], [], up=False)
+    shell.cap([top], [], up=True)
+    if blocks.gap:
+        r = groove_radius(gear)
+        g0 = shell.loop_level(circle_loop(r), False, levels[0][1].z)
+        g1 = shell.sweep_loop(g0, levels[1][0].z, 0.0)
+        shell.cap([levels[0][1]], [g0], up=True)
+        shell.cap([levels[1][0]], [g1], up=False)
     return shell.solid()
+
+
+def groove_radius(gear) -> float:
+    """Radius (mm) of a herringbone's groove: ``GROOVE_DEPTH`` m_n inside the reference root
+    radius (as :func:`gearcad.solid.body.gear_body`)."""
+    spec = gear.spec
+    return spec.reference_root_diameter / 2 - GROOVE_DEPTH * spec.normal_module
 
 
 def lateral_area(ls: LoftedSurfaces) -> float:
@@ -342,20 +420,131 @@ def _gauss_nodes(knots, x, w):
 
 def lofted_solid(gear, check: bool = True) -> TopoDS_Solid:
     """The checked solid of a gear with lead modifications (OCP shape, mm): valid, one closed
-    solid, volume = the integral of the modified outline areas within the lateral area x the
-    measured flank deviation. GearError for part features / internal gears (not yet)."""
+    solid, volume = the integral of the modified outline areas (plus the part features' exact
+    volumes) within the lateral area x the measured flank deviation.
+
+    Internal gears: the ring between the rim circle and the lofted tooth boundary.
+    Herringbone: each half modified over its own width (:mod:`gearcad.lofted_sections`).
+    Part features (external gears): the section features (bore, keyway, D-flat, hex bore,
+    hubs, web pockets, lightening holes) are fused / cut by booleans with prisms of the same
+    loops the unmodified solid stacks (they lie inside the root, away from the lofted
+    flanks); set screws and tooth chamfers are cut as for the unmodified solid. The expected
+    volume is the stack volume of the unmodified gear's zones (exact areas x heights) with
+    the teeth's share replaced by the modified one, minus the cut volumes by quadrature."""
     _supported(gear)
     ls = lofted_surfaces(gear)
     solid = lofted_body(gear, ls)
+    blocks = lead_blocks(gear)
+    teeth = teeth_volume(gear)
+    if getattr(gear.spec, "internal", False):
+        plan_features(gear, blocks.face_width, internal=True)  # refuses all but the rim
+        expected = math.pi * (rim_diameter(gear) / 2) ** 2 * blocks.face_width - teeth
+    else:
+        solid, expected = _with_features(gear, solid, blocks, teeth)
     if check:
-        volume = check_solid(solid, None, what=repr(gear))
-        expected = expected_volume(gear, ls.b)
-        bound = lateral_area(ls) * ls.deviation + 1e-9 * expected
+        volume = check_solid(solid, expected, what=repr(gear))
+        bound = blocks.count * lateral_area(ls) * ls.deviation + 1e-9 * expected
         if not abs(volume - expected) <= bound:
             raise GearError(f"{gear!r}: check volume failed: {volume:.9g} mm^3, expected "
                             f"{expected:.9g} mm^3 within {bound:.3g}", "check:volume", volume,
                             f"{expected:.9g} +- {bound:.3g} mm^3")
     return solid
+
+
+def _prism(loops: dict, regions, z0: float, z1: float) -> TopoDS_Solid:
+    return build_stack({k: LoopDef(v) for k, v in loops.items()}, [Zone(z0, z1, regions)])
+
+
+def _boolean(op, shape, tools: list, what: str):
+    from OCP.TopTools import TopTools_ListOfShape
+
+    if not tools:
+        return shape
+    args, tl = TopTools_ListOfShape(), TopTools_ListOfShape()
+    args.Append(shape)
+    for t in tools:
+        tl.Append(t)
+    bop = op()
+    bop.SetArguments(args)
+    bop.SetTools(tl)
+    bop.Build()
+    if not bop.IsDone():
+        raise GearError(f"the {what} boolean failed on the lead-modified solid", what, None,
+                        "a successful boolean")
+    return bop.Shape()
+
+
+def _with_features(gear, solid, blocks: LeadBlocks, teeth: float):
+    """The toothed solid with the part features, and its expected volume (mm^3)."""
+    from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut, BRepAlgoAPI_Fuse
+
+    spec = gear.spec
+    b = blocks.face_width
+    r_min = spec.reference_root_diameter / 2
+    plan = plan_features(gear, b, internal=False, root_radius=r_min)
+    a0 = abs(gear.outline.area())
+    areas = {**plan.areas, "teeth": a0}
+    spans = tooth_zones(b, twist_rate(spec), blocks.herringbone, blocks.gap)
+    toothed = [Zone(z0, z1, (), r, a) for z0, z1, r, a in spans]
+    if blocks.gap:
+        groove_r = groove_radius(gear)
+        if plan.hub_radius is not None and groove_r <= plan.hub_radius + 1e-3:
+            raise GearError("the herringbone groove reaches the web/hub", "herringbone_gap",
+                            blocks.gap, "a groove outside the hub")
+        areas["groove"] = math.pi * groove_r**2
+    zones = plan.zones(toothed, (spans[0][1], spans[-1][0]) if blocks.gap else None)
+    expected = stack_volume(zones, areas) - a0 * blocks.toothed_height + teeth
+    loops = plan.loops
+    if plan.hub_radius is not None:
+        overlap = min(1.0, 0.25 * blocks.height)
+        hubs = [_prism(loops, (("hub", ()),), -plan.hub_length, overlap)
+                if side == "bottom" else
+                _prism(loops, (("hub", ()),), b - overlap, b + plan.hub_length)
+                for side in plan.hub_sides]
+        solid = _boolean(BRepAlgoAPI_Fuse, solid, hubs, "hub")
+    z_lo = -plan.hub_length if "bottom" in plan.hub_sides else 0.0
+    z_hi = b + plan.hub_length if "top" in plan.hub_sides else b
+    cutters = []
+    if plan.bore:
+        cutters.append(_prism(loops, (("bore", ()),), z_lo - 1.0, z_hi + 1.0))
+    if plan.web_pocket:
+        ring = (("webrim", (plan.inner_key,)),)
+        cutters.append(_prism(loops, ring, -1.0, plan.web_pocket))
+        cutters.append(_prism(loops, ring, b - plan.web_pocket, b + 1.0))
+        cutters += [_prism(loops, ((k, ()),), -1.0, b + 1.0) for k in plan.lights]
+    solid = _boolean(BRepAlgoAPI_Cut, solid, cutters, "part feature")
+    if plan.set_screw is not None:
+        body = SimpleNamespace(plan=dataclasses.replace(plan, tooth_chamfer=0.0),
+                               face_width=b)
+        solid, removed = apply_cuts(solid, body, gear)
+        expected -= removed
+    if plan.tooth_chamfer:
+        solid, removed = _chamfer(gear, solid, plan.tooth_chamfer, b)
+        expected -= removed
+    return solid, expected
+
+
+def _chamfer(gear, solid, size: float, b: float):
+    """The 45 degree tip chamfers at both faces (the unmodified solid's cutters) and the
+    volume they remove from the modified teeth: the integral over each chamfer's height of
+    the modified section's area outside the cone's radius (Gauss-Legendre, 4 x 6 points)."""
+    from gearcad.solid.cuts import _chamfer_tool, _cut
+    from gearcad.solid.features import area_outside
+
+    tip = float(np.max(np.hypot(*gear.outline.sample(0.0005).T)))
+    for z_face, up in ((0.0, True), (b, False)):
+        solid = _cut(solid, _chamfer_tool(tip, size, z_face, up), "tooth_chamfer")
+    x, w = np.polynomial.legendre.leggauss(6)
+    edges = np.linspace(0.0, size, 5)
+    removed = 0.0
+    for z0, z1 in zip(edges, edges[1:], strict=False):
+        for xi, wi in zip(x, w, strict=True):
+            h = z0 + (xi + 1) * (z1 - z0) / 2
+            rho = tip - size + h
+            for z_engine in (h - b / 2, b / 2 - h):
+                removed += wi * (z1 - z0) / 2 * area_outside(outline_at_height(gear, z_engine),
+                                                             rho)
+    return solid, removed
 
 
 def section_edges(solid, z: float):
