@@ -100,16 +100,85 @@ def twisted_prism(loop: np.ndarray, convex: np.ndarray, levels: Sequence[float],
         bottom_idx.append(base + ii)
         top_idx.append(base + m + ii)
         base += 2 * m
-    verts = np.vstack(blocks)
-    bottom_polys = [verts[idx, :2] for idx in bottom_idx]
-    cap = np.asarray(m3d.triangulate(bottom_polys), dtype=np.int64)
-    bottom = np.concatenate(bottom_idx)[cap][:, ::-1]
-    if fixed and angles[-1] != angles[0]:
-        cap = np.asarray(m3d.triangulate([verts[idx, :2] for idx in top_idx]), dtype=np.int64)
-    top = np.concatenate(top_idx)[cap]
+    sector = None if fixed else sector_cap(loop)
+    if sector is not None:  # one pitch triangulated, laid down by the loop's symmetry
+        blocks.append(np.array([[0.0, 0.0, levels[0]], [0.0, 0.0, levels[-1]]]))
+        bottom = np.where(sector < 0, base, sector)[:, ::-1]
+        top = np.where(sector < 0, base + 1, sector + (k_count - 1) * n)
+        verts = np.vstack(blocks)
+    else:
+        verts = np.vstack(blocks)
+        bottom_polys = [verts[idx, :2] for idx in bottom_idx]
+        cap = np.asarray(m3d.triangulate(bottom_polys), dtype=np.int64)
+        bottom = np.concatenate(bottom_idx)[cap][:, ::-1]
+        if fixed and angles[-1] != angles[0]:
+            cap = np.asarray(m3d.triangulate([verts[idx, :2] for idx in top_idx]),
+                             dtype=np.int64)
+        top = np.concatenate(top_idx)[cap]
     tris = np.vstack([*sides, bottom, top]).astype(np.uint64)
     mesh = m3d.Mesh64(np.ascontiguousarray(verts), np.ascontiguousarray(tris))
     return m3d.Manifold(mesh)
+
+
+def _symmetry(loop: np.ndarray) -> int:
+    """The largest z >= 2 such that ``loop`` (N, 2) is z copies of its first N / z points
+    turned about the origin by 2 pi / z (to 1e-9 mm), else 1."""
+    n = len(loop)
+    scale = max(1.0, float(np.abs(loop).max()))
+    for z in sorted((k for k in range(2, n // 3 + 1) if n % k == 0), reverse=True):
+        m = n // z
+        if abs(np.hypot(*loop[m]) - np.hypot(*loop[0])) > 1e-9 * scale:
+            continue
+        turned = _rotate(loop, 2.0 * math.pi / z)  # loop[i] turned lands on loop[i + m]
+        if np.abs(turned - np.roll(loop, -m, axis=0)).max() <= 1e-9 * scale:
+            return z
+    return 1
+
+
+def _segments_cross(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """Whether segment a-b (2,) properly crosses or touches each segment c-d (M, 2)."""
+    def orient(p, q, r):
+        return (q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1]) - \
+            (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0])
+    o1, o2 = orient(a, b, c), orient(a, b, d)
+    o3, o4 = orient(c, d, a), orient(c, d, b)
+    return (o1 * o2 <= 0) & (o3 * o4 <= 0)
+
+
+def sector_cap(loop: np.ndarray) -> np.ndarray | None:
+    """Triangles (T, 3) of the region inside a counter-clockwise ``loop`` that is z rotated
+    copies of one pitch (:func:`_symmetry`): the sector (origin, pitch points, first point of
+    the next pitch) is triangulated once and turned; index -1 stands for the origin. None
+    when the loop has no such symmetry, does not wind once round the origin, or the ray from
+    the origin to the first point meets another chord (then the sectors would overlap)."""
+    n = len(loop)
+    z = _symmetry(loop)
+    if z < 2:
+        return None
+    m = n // z
+    ang = np.arctan2(loop[:, 1], loop[:, 0])
+    turn = np.diff(ang[: m + 1])
+    turn = (turn + math.pi) % (2.0 * math.pi) - math.pi
+    if abs(z * float(turn.sum()) - 2.0 * math.pi) > 1e-6:
+        return None  # not once counter-clockwise round the origin
+    origin = np.zeros(2)
+    c, d = loop, np.roll(loop, -1, axis=0)
+    hits = _segments_cross(origin, loop[0], c, d)
+    hits[0] = hits[-1] = False  # the two chords at loop[0] meet the ray at its end
+    if hits.any() or float(np.hypot(*loop[0])) <= 0.0:
+        return None
+    poly = np.vstack([origin, loop[: m + 1]])
+    tri = np.asarray(m3d.triangulate([poly]), dtype=np.int64)
+    if len(tri) != m:  # a simple polygon of m + 2 corners has m triangles
+        return None
+    p = poly[tri]
+    area2 = ((p[:, 1, 0] - p[:, 0, 0]) * (p[:, 2, 1] - p[:, 0, 1])
+             - (p[:, 1, 1] - p[:, 0, 1]) * (p[:, 2, 0] - p[:, 0, 0]))
+    if not np.all(area2 > 0):
+        return None
+    idx = tri - 1  # -1: the origin; 0..m: pitch points (m: the next pitch's first)
+    out = [np.where(idx < 0, -1, (idx + k * m) % n) for k in range(z)]
+    return np.vstack(out)
 
 
 def prism(contours: Sequence[np.ndarray], z0: float, z1: float) -> m3d.Manifold:

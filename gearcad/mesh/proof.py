@@ -98,16 +98,28 @@ def merge_vertices(corners: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _edge_figures(tris: np.ndarray, n_verts: int) -> tuple[int, int]:
-    """(open edges, duplicate directed edges)."""
+    """(open edges, duplicate directed edges).
+
+    Fast path (one sort): every undirected edge {u, v} gets the key 2 (u n + v) + (u > v)
+    with u < v; the mesh is closed and consistently oriented exactly when the sorted keys come
+    in pairs 2k, 2k + 1 with k strictly increasing (each edge once in each direction). Else
+    the counts are found with two sorts of the directed edges."""
     a = tris.astype(np.int64)
     src = a.reshape(-1)
     dst = a[:, [1, 2, 0]].reshape(-1)
     n = np.int64(max(n_verts, 1))
+    lo, hi = np.minimum(src, dst), np.maximum(src, dst)
+    pair = np.sort(2 * (lo * n + hi) + (src > dst))
+    if len(pair) % 2 == 0:
+        even, odd = pair[0::2], pair[1::2]
+        if (not np.any(even & 1) and np.array_equal(odd, even + 1)
+                and np.all(even[1:] > even[:-1])):
+            return 0, 0  # every directed edge once, each with its opposite
     key = np.sort(src * n + dst)
     rev = np.sort(dst * n + src)
     dup = int(np.count_nonzero(key[1:] == key[:-1]))
     if not dup and np.array_equal(key, rev):
-        return 0, 0  # every directed edge once, each with its opposite
+        return 0, 0
     pos = np.clip(np.searchsorted(key, rev), 0, len(key) - 1)
     open_edges = int(np.count_nonzero(key[pos] != rev))
     return open_edges, dup
@@ -116,20 +128,28 @@ def _edge_figures(tris: np.ndarray, n_verts: int) -> tuple[int, int]:
 def _triangle_figures(verts: np.ndarray, tris: np.ndarray) -> tuple[int, float, float,
                                                                      np.ndarray]:
     """(degenerate count, smallest altitude, signed volume, winding normals)."""
-    p = verts.astype(np.float64)[tris]
-    e0 = p[:, 1] - p[:, 0]
-    e1 = p[:, 2] - p[:, 1]
-    e2 = p[:, 0] - p[:, 2]
-    cross = np.cross(e0, -e2)
-    twice_area = np.linalg.norm(cross, axis=1)
-    longest = np.sqrt(np.max(np.stack([np.einsum("ij,ij->i", e, e) for e in (e0, e1, e2)]),
-                             axis=0))
+    v = verts.astype(np.float64)
+    p0, p1, p2 = v[tris[:, 0]], v[tris[:, 1]], v[tris[:, 2]]
+    e0 = p1 - p0
+    e1 = p2 - p1
+    e2 = p0 - p2
+    # cross(e0, -e2) = (p1 - p0) x (p2 - p0), written out (np.cross is slow on big arrays)
+    u, w = e0, -e2
+    cross = np.empty_like(u)
+    cross[:, 0] = u[:, 1] * w[:, 2] - u[:, 2] * w[:, 1]
+    cross[:, 1] = u[:, 2] * w[:, 0] - u[:, 0] * w[:, 2]
+    cross[:, 2] = u[:, 0] * w[:, 1] - u[:, 1] * w[:, 0]
+    twice_area = np.sqrt(np.einsum("ij,ij->i", cross, cross))
+    longest = np.sqrt(np.maximum(np.maximum(np.einsum("ij,ij->i", e0, e0),
+                                            np.einsum("ij,ij->i", e1, e1)),
+                                 np.einsum("ij,ij->i", e2, e2)))
     with np.errstate(divide="ignore", invalid="ignore"):
         altitude = np.where(longest > 0, twice_area / longest, 0.0)
     same = ((tris[:, 0] == tris[:, 1]) | (tris[:, 1] == tris[:, 2])
             | (tris[:, 0] == tris[:, 2]))
     degenerate = int(np.count_nonzero(same | (altitude < DEGENERATE_ALTITUDE)))
-    signed = float(np.einsum("ij,ij->i", p[:, 0], np.cross(p[:, 1], p[:, 2])).sum() / 6.0)
+    # p0 . (p1 x p2) = p0 . ((p1 - p0) x (p2 - p0)): the signed volume from the same cross
+    signed = float(np.einsum("ij,ij->", p0, cross) / 6.0)
     min_alt = float(altitude.min()) if len(altitude) else math.nan
     return degenerate, min_alt, signed, cross
 

@@ -67,15 +67,15 @@ class ChordSample:
         return float(self.deviation.max())
 
 
-def _chord_deviation(seg: Segment, s0: np.ndarray, s1: np.ndarray, p0: np.ndarray,
-                     p1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(deviation estimate, signed offset at the middle) of the chords p0-p1 of ``seg``."""
+def _deviation_from(p0: np.ndarray, p1: np.ndarray, *quarters: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """(deviation, signed middle offset) of chords p0-p1 from the curve points at 1/4, 1/2
+    and 3/4 of their parameter spans."""
     d = p1 - p0
     length = np.hypot(d[:, 0], d[:, 1])
     safe = np.where(length > 0, length, 1.0)
     offs = []
-    for f in (0.25, 0.5, 0.75):
-        q = seg.points(s0 + f * (s1 - s0))
+    for q in quarters:
         cross = d[:, 0] * (q[:, 1] - p0[:, 1]) - d[:, 1] * (q[:, 0] - p0[:, 0])
         offs.append(np.where(length > 0, cross / safe, np.hypot(*(q - p0).T)))
     quarter = np.maximum(np.abs(offs[0]), np.abs(offs[2])) * (4.0 / 3.0)
@@ -86,6 +86,13 @@ def sample_segment_chords(seg: Segment, tolerance: float,
                           max_chord: float = math.inf) -> np.ndarray:
     """Parameters s (ascending, 0 and 1 included) of chords of ``seg`` within ``tolerance`` mm
     of the curve and no longer than ``max_chord`` mm."""
+    return _segment_chords(seg, tolerance, max_chord)[0]
+
+
+def _segment_chords(seg: Segment, tolerance: float, max_chord: float = math.inf
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(parameters, points, chord deviations, signed middle offsets) of the accepted chords
+    (see :func:`sample_segment_chords`)."""
     s = np.linspace(0.0, 1.0, _DENSE + 1)
     p = seg.points(s)
     dl = np.hypot(*np.diff(p, axis=0).T)
@@ -102,25 +109,33 @@ def sample_segment_chords(seg: Segment, tolerance: float,
     for _ in range(6):  # spread the points evenly again, a little denser, until all hold
         params = np.interp(np.linspace(0.0, cum[-1], n + 1), cum, s)
         params[0], params[-1] = 0.0, 1.0
-        bad = _bad_chords(seg, params, tolerance, max_chord)
+        bad, found = _bad_chords(seg, params, tolerance, max_chord)
         if not bad.any():
-            return params
+            return (params, *found)
         n = max(n + 1, math.ceil(n * 1.06))
     for _ in range(60):  # then split what still fails
-        bad = _bad_chords(seg, params, tolerance, max_chord)
+        bad, found = _bad_chords(seg, params, tolerance, max_chord)
         if not bad.any():
-            return params
+            break
         mids = 0.5 * (params[:-1] + params[1:])[bad]
         params = np.sort(np.concatenate([params, mids]))
-    return params
+    else:
+        found = _bad_chords(seg, params, tolerance, max_chord)[1]
+    return (params, *found)
 
 
-def _bad_chords(seg: Segment, params: np.ndarray, tolerance: float,
-                max_chord: float) -> np.ndarray:
-    pts = seg.points(params)
-    dev, _ = _chord_deviation(seg, params[:-1], params[1:], pts[:-1], pts[1:])
+def _bad_chords(seg: Segment, params: np.ndarray, tolerance: float, max_chord: float
+                ) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """(chords that fail, (points, deviations, middle offsets)); the chord ends and their
+    quarter points are evaluated in one call."""
+    s0, s1 = params[:-1], params[1:]
+    n, k = len(params), len(s0)
+    q = seg.points(np.concatenate([params] + [s0 + f * (s1 - s0) for f in (0.25, 0.5, 0.75)]))
+    pts = q[:n]
+    dev, mid = _deviation_from(pts[:-1], pts[1:], q[n:n + k], q[n + k:n + 2 * k],
+                               q[n + 2 * k:])
     length = np.hypot(*np.diff(pts, axis=0).T)
-    return (dev > tolerance) | (length > max_chord)
+    return (dev > tolerance) | (length > max_chord), (pts, dev, mid)
 
 
 def _centred_arc(seg: Segment) -> bool:
@@ -137,9 +152,7 @@ def sample_pattern(outline: Outline, tolerance: float,
     pts_all, dev_all, mid_all, circ_all = [], [], [], []
     for seg in outline.pattern:
         centred = _centred_arc(seg)
-        s = sample_segment_chords(seg, tolerance, math.inf if centred else max_chord)
-        pts = seg.points(s)
-        dev, mid = _chord_deviation(seg, s[:-1], s[1:], pts[:-1], pts[1:])
+        s, pts, dev, mid = _segment_chords(seg, tolerance, math.inf if centred else max_chord)
         pts_all.append(pts[:-1])
         dev_all.append(dev)
         mid_all.append(mid)
@@ -186,14 +199,12 @@ class PatternDensity:
         self.radial_reach = 0.0
         for seg in outline.pattern:
             self._circle.append(_centred_arc(seg))
-            if not self._circle[-1]:
-                q = seg.points(np.linspace(0.0, 1.0, samples))
-                tq = seg.tangents(np.linspace(0.0, 1.0, samples))
-                reach = np.abs(q[:, 0] * tq[:, 1] - q[:, 1] * tq[:, 0])
-                self.radial_reach = max(self.radial_reach, float(reach.max()))
             s = np.linspace(0.0, 1.0, samples)
             p = seg.points(s)
             t = seg.tangents(s)
+            if not self._circle[-1]:
+                reach = np.abs(p[:, 0] * t[:, 1] - p[:, 1] * t[:, 0])
+                self.radial_reach = max(self.radial_reach, float(reach.max()))
             self._dl.append(np.hypot(*np.diff(p, axis=0).T))
             self._turn.append(np.abs(np.arctan2(t[:-1, 0] * t[1:, 1] - t[:-1, 1] * t[1:, 0],
                                                 np.sum(t[:-1] * t[1:], axis=1))))
