@@ -317,26 +317,82 @@ def _no_part_features(gear, what: str) -> None:
 def _rack_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
     """A rack: the closed section extruded; a helical rack's section slides along the rack by
     z tan(beta) (towards -x going +z for a right hand: the limit of a right-hand gear seen
-    from its mate), which keeps every face plane, so the chord tolerance is the flank error."""
+    from its mate), which keeps every face plane, so the chord tolerance is the flank error.
+
+    A herringbone rack's upper half is the lower half mirrored in the mid plane (it slides
+    back); in a gap between the halves the section is the bar below the groove line,
+    GROOVE_DEPTH m_n below the root (as the B-rep, :func:`gearcad.solid.body.rack_body`),
+    held at the mid shift; the pieces touch on planes and are joined by a union."""
     spec = gear.spec
+    feats = gear.features
     _no_part_features(gear, "rack")
-    if gear.features.herringbone:
-        raise GearError("herringbone racks are not meshed yet", "herringbone", True, "False")
     b = float(spec.face_width)
     outline = gear.outline
-    loop = outline.sample(tol)
-    body = m3d.CrossSection([loop]).extrude(b)
+    # a herringbone's union may move the surface by the cleanup tolerance: chords leave room
+    chord = tol - CLEANUP_TOLERANCE if feats.herringbone else tol
+    loop = outline.sample(chord)
     shear = math.tan(spec.beta) * (-1.0 if spec.hand == "right" else 1.0)
-    if shear:
-        body = body.transform(np.array([[1.0, 0.0, shear, 0.0], [0.0, 1.0, 0.0, 0.0],
-                                        [0.0, 0.0, 1.0, 0.0]]))
     name = (f"rack-mn{spec.normal_module:g}-b{b:g}"
             + (f"-helix{spec.helix_angle:g}{'R' if spec.hand == 'right' else 'L'}"
                if spec.helix_angle else ""))
-    design = MeshDesign(name=name, tolerance=tol, flank_error=tol, chord_tolerance=tol,
-                        twist_divisions=1, volume=outline.area() * b, volume_slack=0.0,
-                        genus=0, features=("rack",))
+    built = ["rack"]
+    volume = outline.area() * b
+    if feats.herringbone:
+        require(shear != 0.0, "herringbone", True, "needs a helix angle > 0")
+        gap = require_finite("herringbone_gap", float(feats.herringbone_gap or 0.0))
+        require(0.0 <= gap < b, "herringbone_gap", gap, f"must be >= 0 and < face_width {b:g} mm")
+        half = (b - gap) / 2.0
+        lower = _sheared(m3d.CrossSection([loop]).extrude(half), shear)
+        pieces = [lower, lower.mirror((0.0, 0.0, 1.0)).translate((0.0, 0.0, b))]
+        volume = outline.area() * (b - gap)
+        name += "-herringbone"
+        if gap:
+            groove_y, x0, x1, y_back = _rack_groove(gear)
+            # the bar's corners are the section's own end points (bit for bit where they
+            # meet the halves, which are moved by the same shear * half)
+            bar = m3d.CrossSection([np.array([[x0, y_back], [x1, y_back], [x1, groove_y],
+                                              [x0, groove_y]])])
+            pieces.append(bar.extrude(gap).translate((shear * half, 0.0, half)))
+            volume += (x1 - x0) * (groove_y - y_back) * gap
+            built.append(f"herringbone gap {gap:g}")
+        else:
+            built.append("herringbone")
+        body = m3d.Manifold.batch_boolean(pieces, m3d.OpType.Add).set_tolerance(
+            CLEANUP_TOLERANCE)
+        flank = chord + CLEANUP_TOLERANCE
+    else:
+        body = _sheared(m3d.CrossSection([loop]).extrude(b), shear)
+        flank = tol
+    design = MeshDesign(name=name, tolerance=tol, flank_error=flank, chord_tolerance=chord,
+                        twist_divisions=1, volume=volume, volume_slack=0.0,
+                        genus=0, features=tuple(built))
     return body, design
+
+
+def _sheared(body: m3d.Manifold, shear: float) -> m3d.Manifold:
+    """``body`` with x moved by ``shear`` * z (an exact oblique prism of a straight one)."""
+    if not shear:
+        return body
+    return body.transform(np.array([[1.0, 0.0, shear, 0.0], [0.0, 1.0, 0.0, 0.0],
+                                    [0.0, 0.0, 1.0, 0.0]]))
+
+
+def _rack_groove(gear) -> tuple[float, float, float, float]:
+    """(groove line y, x start, x end, back y) of a herringbone rack's groove, mm: the rack's
+    ends and back from its outline's closing lines, the groove GROOVE_DEPTH m_n below the
+    root line; GearError if too little of the back is left (the B-rep backend's rule)."""
+    a, _, _ = gear.outline.closing
+    (x0, y_root), (_, y_back) = a.points([0.0, 1.0])
+    x1 = x0 + float(gear.outline.info["length"])
+    y = y_root - HERRINGBONE_CORE_DEPTH * gear.spec.normal_module
+    wall = y - y_back
+    need = (HERRINGBONE_CORE_DEPTH + 1.0) * gear.spec.normal_module
+    require(wall >= gear.spec.normal_module - 1e-9, "herringbone_gap",
+            gear.features.herringbone_gap,
+            f"the groove ({HERRINGBONE_CORE_DEPTH:g} m_n below the root line) leaves "
+            f"{wall:.4g} mm of the rack's back, less than 1 m_n; use back_height >= "
+            f"{need:.4g} mm")
+    return float(y), float(x0), float(x1), float(y_back)
 
 
 def _reversed_flags(convex: np.ndarray) -> np.ndarray:
@@ -348,7 +404,11 @@ def _reversed_flags(convex: np.ndarray) -> np.ndarray:
 
 def _internal_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
     """An internal gear: the ring between the rim circle and the tooth boundary, the tooth
-    boundary turned like a helical gear's (same hand convention, lead pi |d| / tan(beta))."""
+    boundary turned like a helical gear's (same hand convention, lead pi |d| / tan(beta)).
+
+    A herringbone ring with a gap: the rim cylinder minus the two (twisted) tooth cores and,
+    between them, the groove cylinder GROOVE_DEPTH m_n outside the root circle (the cores
+    reach into it and end inside it, so the cutters join without touching faces)."""
     spec = gear.spec
     feats = gear.features
     _no_part_features(gear, "internal gear")
@@ -359,25 +419,48 @@ def _internal_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
     rate = 2.0 * math.tan(spec.beta) / abs(spec.pitch_diameter)
     if spec.hand == "left":
         rate = -rate
-    if feats.herringbone and feats.herringbone_gap:
-        raise GearError("internal herringbone gears with a gap are not meshed yet",
-                        "herringbone_gap", feats.herringbone_gap, "0")
-    block = b / 2.0 if feats.herringbone else b
+    gap = float(feats.herringbone_gap or 0.0) if feats.herringbone else 0.0
+    block = (b - gap) / 2.0 if feats.herringbone else b
     plan = plan_twist(outline, r_max, rate * block, tol)
     sample = plan.sample
-    loop = sample.loop()[::-1]  # material (the ring) on the left
-    convex = _reversed_flags(sample.tiled(sample.convex))
-    lv, an = _levels(0.0, block, 0.0, rate * block, plan.max_slab_angle)
-    if feats.herringbone:
-        lv = np.concatenate([lv, b - lv[-2::-1]])
-        an = np.concatenate([an, an[-2::-1]])
     rim = parts.circle(rim_r, tol)
-    body = twisted_prism(loop, convex, lv, an, fixed=[rim])
-    volume = (math.pi * rim_r**2 - outline.area()) * b
+    kind = "herringbone" if feats.herringbone else ("helical" if rate else "spur")
+    if gap:
+        root_r = spec.reference_root_diameter / 2.0
+        groove_r = root_r + HERRINGBONE_CORE_DEPTH * spec.normal_module
+        require(rim_r - groove_r >= spec.normal_module - 1e-9, "herringbone_gap", gap,
+                f"the groove (diameter {2 * groove_r:.6g} mm) leaves {rim_r - groove_r:.4g} mm "
+                f"of rim, less than 1 m_n; use rim_diameter >= "
+                f"{2 * (groove_r + spec.normal_module):.6g} mm")
+        over = min(0.5 * gap, spec.normal_module)  # the cores reach into the groove
+        loop = sample.loop()  # the core: material inside the tooth boundary
+        convex = sample.tiled(sample.convex)
+        lv, an = _levels(-over, block + over, -rate * over, rate * (block + over),
+                         plan.max_slab_angle)
+        lower = twisted_prism(loop, convex, lv, an)
+        upper = twisted_prism(loop, convex, b - lv[::-1], an[::-1])
+        groove = prism([parts.circle(groove_r, tol)], block, b - block)
+        cores = m3d.Manifold.batch_boolean([lower, upper, groove], m3d.OpType.Add)
+        body = (prism([rim], 0.0, b) - cores).set_tolerance(CLEANUP_TOLERANCE)
+        # the rim and groove circles are polygons inscribed to tol: exact areas pi r^2
+        volume = (math.pi * rim_r**2 - outline.area()) * (b - gap) \
+            + math.pi * (rim_r**2 - groove_r**2) * gap
+        flank = twist_error(sample, plan.max_slab_angle) + CLEANUP_TOLERANCE
+        divisions = len(lv) - 1
+        kind = f"herringbone gap {gap:g}"
+    else:
+        loop = sample.loop()[::-1]  # material (the ring) on the left
+        convex = _reversed_flags(sample.tiled(sample.convex))
+        lv, an = _levels(0.0, block, 0.0, rate * block, plan.max_slab_angle)
+        if feats.herringbone:
+            lv = np.concatenate([lv, b - lv[-2::-1]])
+            an = np.concatenate([an, an[-2::-1]])
+        body = twisted_prism(loop, convex, lv, an, fixed=[rim])
+        volume = (math.pi * rim_r**2 - outline.area()) * b
+        flank = twist_error(sample, plan.max_slab_angle)
+        divisions = len(lv) - 1
     design = MeshDesign(name="internal-" + part_name(gear)[len("gear-"):], tolerance=tol,
-                        flank_error=twist_error(sample, plan.max_slab_angle),
-                        chord_tolerance=plan.chord_tolerance,
-                        twist_divisions=len(lv) - 1, volume=volume, volume_slack=0.0, genus=1,
-                        features=("internal", "herringbone" if feats.herringbone else
-                                  ("helical" if rate else "spur")))
+                        flank_error=flank, chord_tolerance=plan.chord_tolerance,
+                        twist_divisions=divisions, volume=volume, volume_slack=0.0, genus=1,
+                        features=("internal", kind))
     return body, design

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from OCP.TopoDS import TopoDS_Solid
 
-from gearcad.errors import GearError
+from gearcad.errors import GearError, require
 from gearcad.solid.features import FeaturePlan, plan_features
 from gearcad.solid.profile import circle_loop, outline_loop
 from gearcad.solid.stack import LoopDef, Zone, build_stack, stack_volume
@@ -110,9 +110,56 @@ def rack_shear(spec) -> float:
     return math.tan(spec.beta) * (-1.0 if spec.hand == "right" else 1.0)
 
 
+def groove_wall(spec) -> float:
+    """Least material (mm) a herringbone groove must leave to a rack's back or a ring's rim:
+    1 m_n (as a keyway must stay 1 m from the root)."""
+    return float(spec.normal_module)
+
+
+def rack_groove_height(rack, y_root: float, y_back: float) -> float:
+    """y (mm) of the bottom of a herringbone rack's groove: GROOVE_DEPTH m_n below the root
+    line ``y_root``; GearError if it leaves less than :func:`groove_wall` of the bar above
+    its back ``y_back``."""
+    spec = rack.spec
+    m = spec.normal_module
+    y_groove = y_root - GROOVE_DEPTH * m
+    wall = y_groove - y_back
+    if wall < groove_wall(spec) - 1e-9:
+        gap = rack.features.herringbone_gap
+        need = (GROOVE_DEPTH + 1.0) * m
+        raise GearError(f"herringbone_gap={gap:g} mm: the groove ({GROOVE_DEPTH:g} m_n below "
+                        f"the root line) leaves {wall:.4g} mm of the rack's back, less than "
+                        f"1 m_n = {groove_wall(spec):g} mm; use back_height >= {need:.4g} mm",
+                        "herringbone_gap", gap, f"a groove leaving >= {groove_wall(spec):g} mm "
+                        f"of back (back_height >= {need:.4g} mm)")
+    return y_groove
+
+
+def ring_groove_radius(gear, rim_radius: float) -> float:
+    """Radius (mm) of an internal herringbone gear's groove: GROOVE_DEPTH m_n outside the
+    reference root circle (an internal gear's root is its largest radius); GearError if it
+    leaves less than :func:`groove_wall` of the rim."""
+    spec = gear.spec
+    m = spec.normal_module
+    groove_r = spec.reference_root_diameter / 2 + GROOVE_DEPTH * m
+    if rim_radius - groove_r < groove_wall(spec) - 1e-9:
+        gap = gear.features.herringbone_gap
+        need = 2 * (groove_r + groove_wall(spec))
+        raise GearError(f"herringbone_gap={gap:g} mm: the groove (diameter {2 * groove_r:.6g} "
+                        f"mm, {GROOVE_DEPTH:g} m_n outside the root) leaves "
+                        f"{rim_radius - groove_r:.4g} mm of rim, less than 1 m_n = "
+                        f"{groove_wall(spec):g} mm; use rim_diameter >= {need:.6g} mm",
+                        "herringbone_gap", gap, f"a groove leaving >= {groove_wall(spec):g} mm "
+                        f"of rim (rim_diameter >= {need:.6g} mm)")
+    return groove_r
+
+
 def rack_body(rack) -> Body:
     """A rack: its closed section (teeth, back, ends) swept straight up, or along
-    (shear, 0, 1) for a helical rack (every face stays a plane or an extrusion)."""
+    (shear, 0, 1) for a helical rack (every face stays a plane or an extrusion); a
+    herringbone rack slides back in its upper half (mirror image in the mid plane), with a
+    groove GROOVE_DEPTH m_n below the root line in its gap
+    (:mod:`gearcad.solid.herringbone_rack`)."""
     from OCP.BRepPrimAPI import BRepPrimAPI_MakePrism
     from OCP.gp import gp_Vec
     from OCP.TopAbs import TopAbs_SOLID
@@ -124,15 +171,36 @@ def rack_body(rack) -> Body:
     spec, f = rack.spec, rack.features
     used = [k for k in ("bore", "hex_bore", "hub_diameter", "web_thickness", "set_screw")
             if getattr(f, k) is not None]
-    if used or f.keyway or f.lightening_holes or f.tooth_chamfer or f.herringbone:
-        raise GearError("racks take no part features (bore, hub, web, chamfer, herringbone)",
+    if used or f.keyway or f.lightening_holes or f.tooth_chamfer:
+        raise GearError("racks take no part features (bore, hub, web, chamfer)",
                         (used or ["features"])[0], True, "none on a rack")
     b = face_width(spec)
     signed = rack.outline.area()
     loop = outline_loop(rack.outline, exact_area=signed).counter_clockwise()
+    shear = rack_shear(spec)
+    if f.herringbone:
+        from gearcad.solid.herringbone_rack import herringbone_rack_solid, rack_ends
+
+        if not shear:
+            raise GearError("herringbone needs a helix angle > 0", "herringbone", True,
+                            "helix_angle > 0")
+        gap = float(f.herringbone_gap or 0.0)
+        require(math.isfinite(gap) and 0.0 <= gap < b, "herringbone_gap", gap,
+                f"must be >= 0 and < face_width {b:g} mm")
+        half = (b - gap) / 2
+        zones = [Zone(0.0, half, (("teeth", ()),))]
+        volume = abs(signed) * (b - gap)
+        groove_height = 0.0
+        if gap:
+            x0, x1, y_root, y_back = rack_ends(loop)
+            groove_height = rack_groove_height(rack, y_root, y_back)
+            zones.append(Zone(half, b - half, (("groove", ()),)))
+            volume += (x1 - x0) * (groove_height - y_back) * gap
+        zones.append(Zone(b - half, b, (("teeth", ()),)))
+        solid = herringbone_rack_solid(loop, b, shear, gap, groove_height)
+        return Body(solid, volume, b, tuple(zones), 0.0, FeaturePlan(b))
     shell = ShellBuilder()
     face = shell.plane_face([shell.loop_level(loop, False, 0.0)], [])
-    shear = rack_shear(spec)
     prism = BRepPrimAPI_MakePrism(face, gp_Vec(shear * b, 0.0, b), False)
     if not prism.IsDone():
         raise GearError("the rack prism failed", "rack", None, "a solid")
@@ -163,11 +231,13 @@ def gear_body(gear) -> Body:
         plan = plan_features(gear, b, internal=True)
         loops["rim"] = LoopDef(circle_loop(rim / 2))
         areas["rim"] = math.pi * (rim / 2) ** 2
-        if gap:
-            raise GearError("a herringbone gap on an internal gear is not supported",
-                            "herringbone_gap", gap, "0 for internal gears")
         for z0, z1, r, a0 in spans:
             zones.append(Zone(z0, z1, (("rim", ("teeth",)),), r, a0))
+        if gap:  # the groove: cut outwards into the rim, past the root (the largest radius)
+            groove_r = ring_groove_radius(gear, rim / 2)
+            loops["groove"] = LoopDef(circle_loop(groove_r))
+            areas["groove"] = math.pi * groove_r**2
+            zones.insert(1, Zone(spans[0][1], spans[1][0], (("rim", ("groove",)),)))
     else:
         # the reference root radius d_f / 2 (the hob's tip line), as the other backends use
         r_min = spec.reference_root_diameter / 2

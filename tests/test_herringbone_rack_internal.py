@@ -1,0 +1,303 @@
+"""Herringbone racks (with and without a gap) and internal herringbone gears with a gap:
+B-rep solid, mesh, CLI, and a herringbone rack meshing with a herringbone pinion.
+
+Sources of the expected numbers (none from the code under test):
+* volume: Cavalieri -- every transverse section is the exact outline (``outline.area()``,
+  Green's theorem on the exact segments) shifted along the rack or turned about the axis, so
+  V = area x (b - gap) + the groove zone's own section area x gap:
+  - rack: the bar below the groove line, a rectangle L x (back_height - GROOVE_DEPTH m_n)
+    (rack length L = teeth x p_t, p_t = pi m_n / cos beta; root line h_fP* m_n = 1.25 m_n
+    below the datum for ISO 53 A, ISO 21771);
+  - ring: the annulus between the rim circle and the groove circle of radius
+    d_f / 2 + GROOVE_DEPTH m_n, d_f = d + 2 x 1.25 m_n the reference root of an internal gear
+    (its largest radius), d = z m_n / cos beta;
+* rack shear: a helical rack's section slides by z tan(beta) along x, towards -x going +z for
+  a right hand (the convention of every backend); a herringbone's upper half is the lower
+  half's mirror image in the mid plane, so at height z in the upper half the shift is
+  (b - z) tan(beta) with the same sign;
+* ring twist: a right-hand helix turns the section counter-clockwise by 2 pi z / p_z,
+  p_z = pi d / tan(beta) (ISO 21771); the upper half turns back to 0 at the top face;
+* pair: j_t = (A_sn1 + A_sn2) / cos(beta) for a rack at its zero-backlash datum distance
+  (ISO/TR 10064-2).
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+pytest.importorskip("OCP")
+
+import manifold3d as m3d  # noqa: E402
+from OCP.Bnd import Bnd_Box  # noqa: E402
+from OCP.BRepAlgoAPI import BRepAlgoAPI_Section  # noqa: E402
+from OCP.BRepBndLib import BRepBndLib  # noqa: E402
+from OCP.gp import gp_Dir, gp_Pln, gp_Pnt  # noqa: E402
+
+import gearcad  # noqa: E402
+from gearcad.errors import GearError  # noqa: E402
+from gearcad.mesh import proved_mesh  # noqa: E402
+from gearcad.solid.body import GROOVE_DEPTH, gear_body  # noqa: E402
+from gearcad.solid.check import check_solid, solid_volume  # noqa: E402
+from gearcad.solid.measure import SectionProbe  # noqa: E402
+
+SECTION_LIMIT = 1e-3  # mm: the issue's 1 micrometre
+VOLUME_REL = 1e-6
+
+
+def _bbox(shape):
+    box = Bnd_Box()
+    box.SetGap(0.0)
+    BRepBndLib.AddOptimal_s(shape, box, False, False)
+    return box.Get()
+
+
+def _section_bbox(shape, z):
+    """Bounding box (x0, y0, x1, y1) of the solid's plane section at height z."""
+    sec = BRepAlgoAPI_Section(shape, gp_Pln(gp_Pnt(0, 0, z), gp_Dir(0, 0, 1)))
+    sec.Build()
+    x0, y0, _, x1, y1, _ = _bbox(sec.Shape())
+    return x0, y0, x1, y1
+
+
+def _rack(teeth=12, m=2.0, beta=20.0, hand="right", b=20.0, gap=0.0, **kw):
+    return gearcad.Rack(teeth, m, helix_angle=beta, hand=hand, face_width=b, herringbone=True,
+                        herringbone_gap=gap, **kw)
+
+
+def _rack_expected(teeth, m, beta, b, gap, rack):
+    length = teeth * math.pi * m / math.cos(math.radians(beta))
+    bar = length * (3.0 * m - GROOVE_DEPTH * m)  # default back_height 3 m_n
+    return rack.outline.area() * (b - gap) + bar * gap, length
+
+
+def _shift(z, b, gap, beta, hand):
+    """x shift (mm) of the herringbone rack's section at height z (lower half, groove, upper
+    half mirrored)."""
+    t = math.tan(math.radians(beta)) * (-1.0 if hand == "right" else 1.0)
+    half = (b - gap) / 2
+    return t * min(z, half, b - z)
+
+
+# --- herringbone racks: B-rep ------------------------------------------------------------------
+@pytest.mark.parametrize("gap, hand", [(0.0, "right"), (4.0, "right"), (3.0, "left")])
+def test_herringbone_rack_solid_volume_and_sections(gap, hand):
+    teeth, m, beta, b = 12, 2.0, 20.0, 20.0
+    r = _rack(teeth, m, beta, hand, b, gap)
+    body = gear_body(r)
+    expected, length = _rack_expected(teeth, m, beta, b, gap, r)
+    assert body.expected_volume == pytest.approx(expected, rel=1e-12)
+    assert check_solid(body.solid, expected) == pytest.approx(expected, rel=VOLUME_REL)
+    probe = SectionProbe(body.solid, r.outline, per_segment=2, per_face=3)
+    half = (b - gap) / 2
+    # with a gap, the levels where the teeth end are faces of the groove's shoulders: probe
+    # 0.1 um inside the halves
+    e = 1e-4 if gap else 0.0
+    for zz in (0.0, half / 2, half - e, b - half + e, b - half / 2, b):
+        d = probe.deviation(zz, 0.0, (_shift(zz, b, gap, beta, hand), 0.0))
+        assert d < SECTION_LIMIT, zz
+    # the sense is seen: the lower half's shift applied upside down is far off
+    assert probe.deviation(half - e, 0.0, (-_shift(half, b, gap, beta, hand), 0.0)) > 0.1
+    # top face over the bottom face: the solid spans the unshifted ends plus the mid shift
+    x0, _, z0, x1, _, z1 = _bbox(body.solid)
+    s = _shift(half, b, gap, beta, hand)
+    assert x0 == pytest.approx(min(0.0, s), abs=1e-6)
+    assert x1 == pytest.approx(length + max(0.0, s), abs=1e-6)
+    assert (z0, z1) == (pytest.approx(0.0, abs=1e-6), pytest.approx(b, abs=1e-6))
+    if gap:  # the groove: the bar below the groove line, held at the mid shift
+        sx0, sy0, sx1, sy1 = _section_bbox(body.solid, b / 2)
+        root = -1.25 * m
+        assert sy1 == pytest.approx(root - GROOVE_DEPTH * m, abs=1e-6)
+        assert sy0 == pytest.approx(root - 3.0 * m, abs=1e-6)
+        assert (sx0, sx1) == (pytest.approx(s, abs=1e-6), pytest.approx(length + s, abs=1e-6))
+
+
+def test_herringbone_rack_needs_a_helix_and_room_for_the_groove():
+    with pytest.raises(GearError) as e:
+        gear_body(_rack(beta=0.0))
+    assert e.value.parameter == "herringbone"
+    with pytest.raises(GearError) as e:
+        gear_body(_rack(gap=4.0, back_height=1.0))  # 1 - 0.5 mm of back < 1 m_n
+    assert e.value.parameter == "herringbone_gap" and e.value.value == 4.0
+    assert "back_height >= 2.5" in str(e.value.limit)
+    with pytest.raises(GearError) as e:
+        gear_body(_rack(gap=20.0))
+    assert e.value.parameter == "herringbone_gap"
+    with pytest.raises(GearError) as e:  # other part features stay refused on racks
+        gear_body(gearcad.Rack(12, 2, helix_angle=20, herringbone=True, bore=5))
+    assert e.value.parameter == "bore"
+
+
+# --- internal herringbone with a gap: B-rep ----------------------------------------------------
+@pytest.mark.parametrize("hand", ["right", "left"])
+def test_internal_herringbone_gap_solid(hand):
+    z, m, beta, b, gap = 60, 1.0, 20.0, 20.0, 4.0
+    g = gearcad.Gear(z, m, internal=True, helix_angle=beta, hand=hand, face_width=b,
+                     herringbone=True, herringbone_gap=gap)
+    body = gear_body(g)
+    d = z * m / math.cos(math.radians(beta))
+    rim = d / 2 + 1.25 * m + 3.0 * m  # default rim 3 m_n below the root
+    groove = d / 2 + 1.25 * m + GROOVE_DEPTH * m
+    expected = ((math.pi * rim**2 - g.outline.area()) * (b - gap)
+                + math.pi * (rim**2 - groove**2) * gap)
+    assert check_solid(body.solid, expected) == pytest.approx(expected, rel=VOLUME_REL)
+    p_z = math.pi * d / math.tan(math.radians(beta))
+    sign = 1.0 if hand == "right" else -1.0
+    half = (b - gap) / 2
+    probe = SectionProbe(body.solid, g.outline, per_segment=2, per_face=3)
+    for zz, turn in ((0.0, 0.0), (half / 2, half / 2), (half, half), (b - half, half),
+                     (b - half / 2, half / 2), (b, 0.0)):
+        angle = sign * 2 * math.pi * turn / p_z
+        assert probe.deviation(zz, angle) < SECTION_LIMIT, zz
+    assert probe.deviation(half, -sign * 2 * math.pi * half / p_z) > 0.1
+    # in the gap the ring's inner boundary is the groove circle: section = annulus
+    sec = BRepAlgoAPI_Section(body.solid, gp_Pln(gp_Pnt(0, 0, b / 2), gp_Dir(0, 0, 1)))
+    sec.Build()
+    from OCP.BRepAdaptor import BRepAdaptor_Curve
+    from OCP.TopAbs import TopAbs_EDGE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    radii = set()
+    ex = TopExp_Explorer(sec.Shape(), TopAbs_EDGE)
+    while ex.More():
+        c = BRepAdaptor_Curve(TopoDS.Edge_s(ex.Current()))
+        for t in (c.FirstParameter(), 0.5 * (c.FirstParameter() + c.LastParameter())):
+            p = c.Value(t)
+            radii.add(round(math.hypot(p.X(), p.Y()), 6))
+        ex.Next()
+    assert radii == {round(groove, 6), round(rim, 6)}
+
+
+def test_internal_groove_must_leave_rim():
+    # a shallow ring (tip 62.2 mm: 1.208 mm deep) on the thinnest rim the spec allows:
+    # the groove 0.25 m_n outside the root leaves 1.21 - 0.25 < 1 m_n of rim
+    g = gearcad.Gear(60, 1, internal=True, tip_diameter=62.2, rim_thickness=1.21,
+                     helix_angle=15, face_width=10, herringbone=True, herringbone_gap=3)
+    with pytest.raises(GearError) as e:
+        gear_body(g)
+    assert e.value.parameter == "herringbone_gap" and e.value.value == 3
+    assert "rim_diameter >=" in str(e.value.limit)
+    with pytest.raises(GearError) as e:
+        proved_mesh(g)
+    assert e.value.parameter == "herringbone_gap"
+
+
+# --- meshes ---------------------------------------------------------------------------------------
+@pytest.mark.parametrize("gap, hand", [(0.0, "right"), (4.0, "left")])
+def test_herringbone_rack_mesh(gap, hand):
+    teeth, m, beta, b = 12, 2.0, 20.0, 20.0
+    r = _rack(teeth, m, beta, hand, b, gap)
+    pm = proved_mesh(r)
+    assert pm.proof.passed, pm.proof.defects
+    assert pm.proof.genus == 0
+    expected, length = _rack_expected(teeth, m, beta, b, gap, r)
+    assert abs(pm.proof.volume - expected) <= pm.proof.volume_bound
+    # mesh against the B-rep solid of the same rack
+    assert abs(pm.proof.volume - solid_volume(gear_body(r).solid)) <= pm.proof.volume_bound
+    exact = m3d.CrossSection([r.outline.sample(0.001)])
+    half = (b - gap) / 2
+    for zz in (half / 2, half - 1e-6, b - half + 1e-6, b - 1e-6):
+        sl = pm.manifold.slice(zz)
+        want = exact.translate((_shift(zz, b, gap, beta, hand), 0.0))
+        assert (sl - want).area() + (want - sl).area() < 0.01 * teeth, zz
+    if gap:
+        sl = pm.manifold.slice(b / 2)
+        assert sl.area() == pytest.approx(length * (3.0 - GROOVE_DEPTH) * m, rel=1e-9)
+        box = sl.bounds()
+        s = _shift(half, b, gap, beta, hand)
+        assert box[0] == pytest.approx(s, abs=1e-6) and box[3] == pytest.approx(
+            -1.25 * m - GROOVE_DEPTH * m, abs=1e-6)
+
+
+def test_internal_herringbone_gap_mesh():
+    z, m, beta, b, gap = 48, 1.5, 20.0, 12.0, 3.0
+    g = gearcad.Gear(z, m, internal=True, helix_angle=beta, face_width=b, herringbone=True,
+                     herringbone_gap=gap)
+    pm = proved_mesh(g)
+    assert pm.proof.passed, pm.proof.defects
+    assert pm.proof.genus == 1
+    d = z * m / math.cos(math.radians(beta))
+    rim = d / 2 + 1.25 * m + 3.0 * m
+    groove = d / 2 + 1.25 * m + GROOVE_DEPTH * m
+    expected = ((math.pi * rim**2 - g.outline.area()) * (b - gap)
+                + math.pi * (rim**2 - groove**2) * gap)
+    assert abs(pm.proof.volume - expected) <= pm.proof.volume_bound
+    assert abs(pm.proof.volume - solid_volume(gear_body(g).solid)) <= pm.proof.volume_bound
+    # in the gap: the annulus between the groove and rim circles (polygons within 5 um)
+    sl = pm.manifold.slice(b / 2)
+    assert sl.area() == pytest.approx(math.pi * (rim**2 - groove**2), abs=2 * math.pi * (
+        rim + groove) * 0.005)
+    # at the mid section of each half the ring's teeth are turned by the helix law
+    p_z = math.pi * d / math.tan(math.radians(beta))
+    half = (b - gap) / 2
+    for zz, turn in ((half / 2, half / 2), (b - half / 2, half / 2)):
+        turned = m3d.CrossSection([g.outline.sample(0.001)]).rotate(
+            math.degrees(2 * math.pi * turn / p_z))
+        hole = m3d.CrossSection.circle(rim - 0.5, 720) - pm.manifold.slice(zz)
+        assert (hole - turned).area() + (turned - hole).area() < 0.02 * z, zz
+
+
+# --- the pair -----------------------------------------------------------------------------------
+@pytest.mark.parametrize("gap", [0.0, 4.0])
+def test_herringbone_rack_meshes_with_a_herringbone_pinion(gap):
+    from gearcad.mesh.interference import check_pair
+    from gearcad.pair import GearPair
+
+    g1 = gearcad.Gear(18, 2, helix_angle=20, hand="left", face_width=20,
+                      thickness_allowance=0.1, herringbone=True, herringbone_gap=gap)
+    rack = gearcad.Rack(14, 2, helix_angle=20, face_width=20, thickness_allowance=0.04,
+                        herringbone=True, herringbone_gap=gap)
+    GearPair(g1, rack)  # the pair design accepts it
+    r = check_pair(g1, rack, steps=12)
+    designed = 0.14 / math.cos(math.radians(20))
+    assert r.passed, r.failures
+    assert r.method == "meshes" and r.max_interference_volume <= 1e-6
+    assert abs(r.min_backlash - designed) <= max(0.002, 0.02 * designed)
+    moved_in = check_pair(g1, rack, 18 - 0.2, steps=4)
+    assert not moved_in.passed and moved_in.max_interference_volume > 0.1
+
+
+def test_only_the_mirrored_upper_half_clears_the_pinion():
+    """The sweep's 3D meshes see the upper half: a herringbone pinion against a plain
+    helical rack (no mirrored upper half) interferes, the herringbone rack does not."""
+    from gearcad.mesh.build import build_gear_mesh
+    from gearcad.mesh.interference import make_pair
+
+    g1 = gearcad.Gear(18, 2, helix_angle=20, hand="left", face_width=20, herringbone=True,
+                      thickness_allowance=0.1)
+    herringbone = _rack(14, beta=20.0, thickness_allowance=0.04)
+    helical = gearcad.Rack(14, 2, helix_angle=20, face_width=20, thickness_allowance=0.04)
+    pair = make_pair(g1, herringbone)
+    pinion = pair.place_pinion_mesh(build_gear_mesh(g1)[0], 0.0)
+    good = (pinion ^ pair.place_mate_mesh(build_gear_mesh(herringbone)[0], 0.0)).volume()
+    bad = (pinion ^ pair.place_mate_mesh(build_gear_mesh(helical)[0], 0.0)).volume()
+    assert good <= 1e-6 and bad > 1.0
+
+
+# --- CLI ------------------------------------------------------------------------------------------
+def test_cli_herringbone_rack_step_stl_3mf(tmp_path):
+    import trimesh
+    from OCP.IFSelect import IFSelect_RetDone
+    from OCP.STEPControl import STEPControl_Reader
+
+    from gearcad.cli.main import main
+
+    teeth, m, beta, b, gap = 10, 2.0, 20.0, 20.0, 4.0
+    args = ["gear", "--rack", "--teeth", str(teeth), "--module", "2", "--helix-angle", "20",
+            "--face-width", "20", "--herringbone", "--herringbone-gap", "4"]
+    rack = _rack(teeth, m, beta, "right", b, gap)
+    expected, _ = _rack_expected(teeth, m, beta, b, gap, rack)
+    for ext in ("step", "stl", "3mf"):
+        out = tmp_path / f"rack.{ext}"
+        assert main([*args, "-o", str(out)]) == 0
+        assert out.stat().st_size > 0
+    reader = STEPControl_Reader()
+    assert reader.ReadFile(str(tmp_path / "rack.step")) == IFSelect_RetDone
+    reader.TransferRoots()
+    assert solid_volume(reader.OneShape()) == pytest.approx(expected, rel=VOLUME_REL)
+    for ext in ("stl", "3mf"):
+        mesh = trimesh.load(str(tmp_path / f"rack.{ext}"), force="mesh")
+        assert mesh.is_watertight
+        assert mesh.volume == pytest.approx(expected, rel=2e-4)
