@@ -301,3 +301,95 @@ def test_cli_herringbone_rack_step_stl_3mf(tmp_path):
         mesh = trimesh.load(str(tmp_path / f"rack.{ext}"), force="mesh")
         assert mesh.is_watertight
         assert mesh.volume == pytest.approx(expected, rel=2e-4)
+
+
+# --- FreeCAD workbench ------------------------------------------------------------------------
+FC_RACKS = {
+    "fc_rack": {"teeth": 12, "module": 2, "helix_angle": 20, "face_width": 20,
+                "herringbone": True},
+    "fc_rack_gap_left": {"teeth": 10, "module": 2.5, "helix_angle": 25, "hand": "left",
+                         "face_width": 24, "herringbone": True, "herringbone_gap": 4},
+}
+FC_RINGS = {
+    "fc_ring_gap": {"teeth": 48, "module": 1.5, "helix_angle": 20, "face_width": 16,
+                    "herringbone": True, "herringbone_gap": 4},
+}
+FC_ERRORS = {
+    "fc_rack_no_back": ({"teeth": 10, "module": 2, "helix_angle": 20, "face_width": 20,
+                         "herringbone": True, "herringbone_gap": 4, "back_height": 1.0},
+                        "rack"),
+    "fc_ring_thin_rim": ({"teeth": 60, "module": 1, "tip_diameter": 62.2,
+                          "rim_thickness": 1.21, "helix_angle": 15, "face_width": 10,
+                          "herringbone": True, "herringbone_gap": 3}, "ring"),
+}
+
+
+@pytest.fixture(scope="module")
+def freecad_made(tmp_path_factory) -> dict:
+    from tests.freecad_scripts import run_freecadcmd
+
+    tmp = tmp_path_factory.mktemp("freecad_herringbone")
+    racks = [{"name": n, "kwargs": kw} for n, kw in FC_RACKS.items()]
+    racks += [{"name": n, "kwargs": kw, "direct": True}
+              for n, (kw, kind) in FC_ERRORS.items() if kind == "rack"]
+    rings = [{"name": n, "kwargs": kw} for n, kw in FC_RINGS.items()]
+    rings += [{"name": n, "kwargs": kw} for n, (kw, kind) in FC_ERRORS.items()
+              if kind == "ring"]
+    return run_freecadcmd("herringbone_rack_internal.py", tmp,
+                          {"racks": racks, "rings": rings})["cases"]
+
+
+def _fc_expected(name):
+    if name in FC_RACKS:
+        kw = FC_RACKS[name]
+        part = gearcad.Rack(**kw)
+        gap = kw.get("herringbone_gap", 0.0)
+        expected, _ = _rack_expected(kw["teeth"], kw["module"], kw["helix_angle"],
+                                     kw["face_width"], gap, part)
+        return part, expected
+    kw = FC_RINGS[name]
+    part = gearcad.Gear(internal=True, **kw)
+    m, b, gap = kw["module"], kw["face_width"], kw["herringbone_gap"]
+    d = kw["teeth"] * m / math.cos(math.radians(kw["helix_angle"]))
+    rim = d / 2 + 1.25 * m + 3.0 * m
+    groove = d / 2 + 1.25 * m + GROOVE_DEPTH * m
+    return part, ((math.pi * rim**2 - part.outline.area()) * (b - gap)
+                  + math.pi * (rim**2 - groove**2) * gap)
+
+
+@pytest.mark.timeout(900)
+@pytest.mark.parametrize("name", [*FC_RACKS, *FC_RINGS])
+def test_freecad_herringbone_rack_and_ring(freecad_made, name):
+    """FreeCAD's solid: valid, one closed solid, volume = exact areas x heights and = the
+    gearcad B-rep's within 1e-4; sections in the middles of both halves and the top face
+    equal the exact outline slid / turned by the helix law (mirrored in the upper half)."""
+    facts = freecad_made[name]
+    assert "error" not in facts, facts["error"]
+    assert facts["valid"] and facts["solids"] == 1 and facts["shells"] == 1
+    assert facts["closed"] and facts["state"] == ["Up-to-date"], facts
+    part, expected = _fc_expected(name)
+    assert facts["volume"] == pytest.approx(expected, rel=1e-4)
+    assert facts["volume"] == pytest.approx(solid_volume(gear_body(part).solid), rel=1e-4)
+    for dev in facts["section_deviation"]:
+        assert dev < 2e-4, facts["section_deviation"]  # B-spline fits 1e-4 + sweep
+    assert facts["wrong_deviation"] > 0.05
+    if name in FC_RACKS:
+        assert facts["herringbone_props"] == [True, float(FC_RACKS[name].get(
+            "herringbone_gap", 0.0))]
+    else:
+        kw = FC_RINGS[name]
+        m = kw["module"]
+        d = kw["teeth"] * m / math.cos(math.radians(kw["helix_angle"]))
+        groove, rim = d / 2 + 1.25 * m + GROOVE_DEPTH * m, d / 2 + 4.25 * m
+        radii = facts["groove_radii"]
+        assert min(radii) == pytest.approx(groove, abs=1e-6)
+        assert max(radii) == pytest.approx(rim, abs=1e-6)
+        assert all(r == pytest.approx(groove, abs=1e-6) or r == pytest.approx(rim, abs=1e-6)
+                   for r in radii)
+
+
+@pytest.mark.timeout(900)
+@pytest.mark.parametrize("name", list(FC_ERRORS))
+def test_freecad_groove_without_material_is_refused(freecad_made, name):
+    error = freecad_made[name].get("error", "")
+    assert "GearError" in error and "herringbone_gap" in error, freecad_made[name]

@@ -293,16 +293,21 @@ def test_herringbone_helix_correction_mirrored():
     assert upper == pytest.approx(lower, abs=1 * UM)
 
 
-def test_internal_herringbone_crowned():
+@pytest.mark.parametrize("gap", [0.0, 4.0])
+def test_internal_herringbone_crowned(gap):
     from gearcad.mesh import proved_mesh
 
-    g = _ring(helix_angle=15.0, crowning=0.01, herringbone=True)
+    g = _ring(helix_angle=15.0, crowning=0.01, herringbone=True, herringbone_gap=gap)
     solid = checked_solid(g)
-    h = B / 2
+    h = (B - gap) / 2
     half = dataclasses.replace(g.spec, face_width=h)
     hole = 2 * _simpson(lambda z: abs(half.outline_at(z).area()), -h / 2, h / 2)
+    # the groove in the gap: 0.25 m_n outside the root circle d_f = d + 2 x 1.25 m_n
+    d = 30 * 2 / math.cos(math.radians(15.0))
+    groove_r = (d + 2.5 * 2) / 2 + 0.25 * 2
+    expected = math.pi * (RIM / 2) ** 2 * B - hole - math.pi * groove_r**2 * gap
     volume = check_solid(solid, None)
-    assert abs(volume / (math.pi * (RIM / 2) ** 2 * B - hole) - 1) < 1e-6
+    assert abs(volume / expected - 1) < 1e-6
     pm = proved_mesh(g, 0.005)
     assert pm.proof.passed, pm.proof.defects
     assert abs(pm.proof.volume - volume) <= pm.proof.volume_bound

@@ -1,4 +1,5 @@
-"""The rack feature ``GearCAD::Rack``: a straight or helical gear rack (``gearcad.Rack``)."""
+"""The rack feature ``GearCAD::Rack``: a straight, helical or herringbone gear rack
+(``gearcad.Rack``)."""
 
 from __future__ import annotations
 
@@ -7,11 +8,14 @@ from typing import Any
 from GearCAD import props
 from GearCAD.gear_feature import PartProxy
 
-RACK_PROPS = props.RACK + props.RACK_TOOL + props.RACK_MODIFICATIONS
+#: the gear's herringbone settings, for racks too (the upper half mirrored, a groove in a gap)
+RACK_HERRINGBONE = tuple(p for p in props.GEAR if p.name in ("Herringbone", "HerringboneGap"))
+RACK_PROPS = props.RACK + RACK_HERRINGBONE + props.RACK_TOOL + props.RACK_MODIFICATIONS
 
 
 class RackFeature(PartProxy):
-    """Gear rack with the basic rack's profile, along +x, teeth towards +y, z in [0, b]."""
+    """Gear rack with the basic rack's profile, along +x, teeth towards +y, z in [0, b];
+    straight, helical (the section slides along x) or herringbone."""
 
     TYPE = "GearCAD::Rack"
     PROPS = RACK_PROPS

@@ -572,20 +572,58 @@ def require_chamfer(size: float, root_radius: float, tip_radius: float) -> None:
             f"must be < the tooth depth {tip_radius - root_radius:.4g} mm")
 
 
-def internal_gear_solid(gear: Any) -> Part.Solid:
-    """The ring of an internal ``gearcad.Gear`` (mm): material between the tooth boundary and
-    the rim circle (``spec.rim_outer_diameter()``), z in [0, face width]."""
+def groove_wall_error(what: str, gap: float, left: float, module: float, fix: str) -> None:
+    """GearError unless a herringbone groove leaves at least 1 m_n of material (``left``,
+    mm) to a rack's back or a ring's rim (the B-rep backend's rule, gearcad/solid/body.py)."""
     from gearcad.errors import GearError
 
+    if left < module - 1e-9:
+        raise GearError(f"herringbone_gap={gap:g} mm: the groove ({GROOVE_DEPTH:g} m_n past "
+                        f"the root) leaves {left:.4g} mm of the {what}, less than 1 m_n = "
+                        f"{module:g} mm; use {fix}", "herringbone_gap", gap,
+                        f"a groove leaving >= {module:g} mm of the {what} ({fix})")
+
+
+def herringbone_ring(lower: Part.Solid, face_width: float, gap: float, groove_diameter: float,
+                     rim_diameter: float) -> Part.Solid:
+    """An internal herringbone gear with a gap from its ``lower`` ring half (z in
+    [0, (b - gap)/2]): the upper half is its mirror image in the mid plane; in the gap the ring
+    is the annulus between the groove circle (``groove_diameter``, outside the root) and the
+    rim. Faces sewn together, as :func:`herringbone_body`."""
+    b = face_width
+    half = (b - gap) / 2
+    bottom, top, lateral = _caps(lower, 0.0, half)
+    disk = Part.Face(circle_wire(groove_diameter, half))
+    faces = [*lateral, *bottom, *(g for t in top for g in t.common(disk).Faces)]
+    walls = [f for d in (groove_diameter, rim_diameter)
+             for f in Part.makeCylinder(d / 2, gap, V(0, 0, half)).Faces
+             if not _is_cap(f, half) and not _is_cap(f, half + gap)]
+    mirrored = Part.Compound(faces).mirror(V(0, 0, b / 2), V(0, 0, 1))
+    return _sewn_solid(faces + mirrored.Faces + walls, "the internal herringbone")
+
+
+def internal_gear_solid(gear: Any) -> Part.Solid:
+    """The ring of an internal ``gearcad.Gear`` (mm): material between the tooth boundary and
+    the rim circle (``spec.rim_outer_diameter()``), z in [0, face width]; a herringbone gap is
+    a groove cut outwards into the rim, GROOVE_DEPTH m_n outside the reference root circle."""
     spec = gear.spec
     feats = gear.features
-    if feats.herringbone and feats.herringbone_gap:
-        raise GearError("a herringbone gap on an internal gear is not supported",
-                        "herringbone_gap", feats.herringbone_gap, "0 for internal gears")
     lead = math.pi * spec.pitch_diameter / math.tan(spec.beta) if spec.helix_angle else None
-    body = toothed_body(outline_wire(gear.outline), spec.face_width, spec.helix_angle, lead,
-                        spec.hand, feats.herringbone, 0.0, None, spec.pitch_diameter / 2,
-                        rim_diameter=spec.rim_outer_diameter())
+    rim = spec.rim_outer_diameter()
+    gap = float(feats.herringbone_gap or 0.0) if feats.herringbone else 0.0
+    if gap and spec.helix_angle:
+        b = spec.face_width
+        groove = spec.reference_root_diameter + 2 * GROOVE_DEPTH * spec.normal_module
+        groove_wall_error("rim", gap, (rim - groove) / 2, spec.normal_module,
+                          f"rim_diameter >= {groove + 2 * spec.normal_module:.6g} mm")
+        lower = toothed_body(outline_wire(gear.outline), (b - gap) / 2, spec.helix_angle,
+                             lead, spec.hand, False, 0.0, None, spec.pitch_diameter / 2,
+                             rim_diameter=rim)
+        body = herringbone_ring(lower, b, gap, groove, rim)
+    else:
+        body = toothed_body(outline_wire(gear.outline), spec.face_width, spec.helix_angle,
+                            lead, spec.hand, feats.herringbone, 0.0, None,
+                            spec.pitch_diameter / 2, rim_diameter=rim)
     return check_solid(body, "the internal gear")
 
 
@@ -595,9 +633,42 @@ def rack_solid(rack: Any) -> Part.Solid:
     z tan(beta), an exact oblique prism, not a twist. A right hand slides towards -x: the
     rack as a gear of infinite radius, whose right-hand teeth move along z x n (n: the
     direction the teeth point) going +z; it meshes with a left-hand pinion (as the B-rep and
-    mesh backends build it)."""
+    mesh backends build it).
+
+    Herringbone: the upper half is the lower half's mirror image in the mid plane (it slides
+    back); a gap holds the bar below the groove line (GROOVE_DEPTH m_n below the root line)
+    at the mid shift, fused with the halves."""
+    from gearcad.errors import GearError
+
     spec = rack.spec
+    feats = rack.features
     b = spec.face_width
-    shift = b * math.tan(spec.beta) * (-1 if spec.hand == "right" else 1)
+    slide = math.tan(spec.beta) * (-1 if spec.hand == "right" else 1)
     face = Part.Face(outline_wire(rack.outline))
-    return check_solid(face.extrude(V(shift, 0, b)), "the rack")
+    if not feats.herringbone:
+        return check_solid(face.extrude(V(slide * b, 0, b)), "the rack")
+    if not spec.helix_angle:
+        raise GearError("herringbone needs a helix angle > 0", "herringbone", True,
+                        "helix_angle > 0")
+    gap = float(feats.herringbone_gap or 0.0)
+    if not 0.0 <= gap < b:
+        raise GearError(f"herringbone_gap={gap:g} mm must be >= 0 and < face_width {b:g} mm",
+                        "herringbone_gap", gap, f">= 0 and < {b:g} mm")
+    half = (b - gap) / 2
+    lower = _single_solid(face.extrude(V(slide * half, 0, half)), "the rack's lower half")
+    if not gap:
+        return check_solid(herringbone_body(lower, b), "the herringbone rack")
+    end = rack.outline.closing[0]  # (x0, root line) -> (x0, back)
+    (x0, y_root), (_, y_back) = end.points([0.0, 1.0])
+    x1 = x0 + float(rack.outline.info["length"])
+    m = spec.normal_module
+    y_groove = y_root - GROOVE_DEPTH * m
+    groove_wall_error("rack's back", gap, y_groove - y_back, m,
+                      f"back_height >= {(GROOVE_DEPTH + 1.0) * m:.4g} mm")
+    dx = slide * half
+    corners = [V(x0 + dx, y_back, half), V(x1 + dx, y_back, half), V(x1 + dx, y_groove, half),
+               V(x0 + dx, y_groove, half)]
+    bar = Part.Face(Part.makePolygon([*corners, corners[0]])).extrude(V(0, 0, gap))
+    upper = lower.mirror(V(0, 0, b / 2), V(0, 0, 1))
+    body = lower.multiFuse([bar, upper]).removeSplitter()
+    return check_solid(body, "the herringbone rack")

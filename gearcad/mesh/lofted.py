@@ -57,9 +57,13 @@ def _supported(gear) -> None:
         raise GearError("a tooth round with lead modifications is not meshed yet",
                         "tooth_round", f.tooth_round, "0 with lead modifications (use "
                         "tooth_chamfer)")
-    if getattr(gear.spec, "internal", False) and f.herringbone and f.herringbone_gap:
-        raise GearError("a herringbone gap on an internal gear with lead modifications is not "
-                        "meshed", "herringbone_gap", f.herringbone_gap, "0 for internal gears")
+    if getattr(gear.spec, "internal", False):
+        used = [k for k in ("bore", "hex_bore", "d_flat", "hub_diameter", "web_thickness",
+                            "set_screw", "keyway", "lightening_holes", "tooth_chamfer")
+                if getattr(f, k, None)]
+        if used:
+            raise GearError(f"internal gear meshes have no {', '.join(used)}", used[0],
+                            getattr(f, used[0]), "none on an internal gear")
 
 
 def modification_turn(spec, z: np.ndarray) -> np.ndarray:
@@ -192,6 +196,23 @@ def build_lofted_mesh(gear, tolerance: float, bottom_chamfer: float = 0.0,
         body = lofted_prism(sections + sections[-2::-1],
                             np.concatenate([levels, b - levels[-2::-1]]), fixed)
         built.append("herringbone")
+    elif internal:  # the groove: a ring rim .. groove circle joining the two halves
+        lower = lofted_prism(sections, levels, fixed)
+        upper = lofted_prism(sections[::-1], b - levels[::-1], fixed)
+        rim_r = float(spec.rim_outer_diameter()) / 2.0
+        groove_r = spec.reference_root_diameter / 2.0 + HERRINGBONE_CORE_DEPTH * spec.normal_module
+        require(rim_r - groove_r >= spec.normal_module - 1e-9, "herringbone_gap", blocks.gap,
+                f"the groove (diameter {2 * groove_r:.6g} mm) leaves {rim_r - groove_r:.4g} mm "
+                f"of rim, less than 1 m_n; use rim_diameter >= "
+                f"{2 * (groove_r + spec.normal_module):.6g} mm")
+        overlap = min(0.5 * h, spec.normal_module)
+        ring = prism([fixed[0], parts.circle(groove_r, tol)[::-1]], h - overlap,
+                     b - h + overlap)
+        body = m3d.Manifold.batch_boolean([lower, upper, ring], m3d.OpType.Add)
+        body = body.set_tolerance(CLEANUP_TOLERANCE)
+        flank += CLEANUP_TOLERANCE
+        gap_core = -math.pi * groove_r**2 * blocks.gap
+        built.append(f"herringbone gap {blocks.gap:g}")
     else:
         lower = lofted_prism(sections, levels)
         upper = lofted_prism(sections[::-1], b - levels[::-1])
@@ -206,7 +227,8 @@ def build_lofted_mesh(gear, tolerance: float, bottom_chamfer: float = 0.0,
         design = MeshDesign(name="internal-" + part_name(gear)[len("gear-"):] + "-lead-modified",
                             tolerance=tol, flank_error=flank, chord_tolerance=chord,
                             twist_divisions=divisions,
-                            volume=math.pi * rim_r**2 * b - teeth, volume_slack=0.0, genus=1,
+                            volume=math.pi * rim_r**2 * b - teeth + (gap_core or 0.0),
+                            volume_slack=0.0, genus=1,
                             features=("internal", *built))
         return body, design
     body, volume, slack, genus, more = _with_features(gear, body, tol, bottom_chamfer)

@@ -26,10 +26,8 @@ The volume is checked against the integral of ``outline_at(z).area()`` over the 
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass
-from types import SimpleNamespace
 
 import numpy as np
 from OCP.Geom import Geom_BSplineCurve, Geom_BSplineSurface
@@ -48,9 +46,15 @@ from gearcad.lofted_sections import (
     smooth_zones,
     teeth_volume,
 )
-from gearcad.solid.body import GROOVE_DEPTH, face_width, rim_diameter, tooth_zones, twist_rate
+from gearcad.solid.body import (
+    GROOVE_DEPTH,
+    face_width,
+    rim_diameter,
+    ring_groove_radius,
+    tooth_zones,
+    twist_rate,
+)
 from gearcad.solid.check import check_solid
-from gearcad.solid.cuts import apply_cuts
 from gearcad.solid.edges import int_array, make_vertex, point_array, real_array, step_transform
 from gearcad.solid.features import plan_features
 from gearcad.solid.fit import basis_matrix, fit_segment, full_knots
@@ -87,11 +91,9 @@ class LoftedSurfaces:
 
 
 def _supported(gear) -> None:
-    f = gear.features
-    if getattr(f, "tooth_round", None):
-        raise GearError("a tooth round with lead modifications is not supported yet",
-                        "tooth_round", f.tooth_round, "0 with lead modifications (use "
-                        "tooth_chamfer)")
+    if not hasattr(gear.spec, "has_lead_modification"):
+        raise GearError("lofted solids are for gears with lead modifications", "gear",
+                        repr(gear), "a Gear with crowning, end relief or helix correction")
 
 
 def _v_knots(zones: list[tuple[float, float]], per_zone: int) -> np.ndarray:
@@ -360,7 +362,8 @@ def lofted_body(gear, surfaces: LoftedSurfaces | None = None) -> TopoDS_Solid:
     """The closed solid of the teeth from the lofted surfaces (no bore, hub or web): the
     pattern's faces, their rotated copies for the other teeth, the plane caps; a herringbone's
     two halves (its gap a groove cylinder, :data:`gearcad.solid.body.GROOVE_DEPTH` m_n inside
-    the root); an internal gear's ring out to its rim. Edges shared by construction."""
+    the root; an internal gear's :func:`gearcad.solid.body.ring_groove_radius` outside it);
+    an internal gear's ring out to its rim. Edges shared by construction."""
     blocks = lead_blocks(gear)
     ls = lofted_surfaces(gear) if surfaces is None else surfaces
     internal = bool(getattr(gear.spec, "internal", False))
@@ -369,14 +372,17 @@ def lofted_body(gear, surfaces: LoftedSurfaces | None = None) -> TopoDS_Solid:
     shell = sh.shell
     bottom, top = levels[0][0], levels[-1][1]
     if internal:
-        rim = shell.loop_level(circle_loop(rim_diameter(gear) / 2), False, 0.0)
+        rim_r = rim_diameter(gear) / 2
+        rim = shell.loop_level(circle_loop(rim_r), False, 0.0)
         rim_top = shell.sweep_loop(rim, blocks.face_width, 0.0)
-        if blocks.gap:
-            raise GearError("a herringbone gap on an internal gear with lead modifications is "
-                            "not supported", "herringbone_gap", blocks.gap,
-                            "0 for internal gears")
         shell.cap([rim], [bottom], up=False)
         shell.cap([rim_top], [top], up=True)
+        if blocks.gap:  # the groove cut outwards into the rim (body.ring_groove_radius)
+            r = ring_groove_radius(gear, rim_r)
+            g0 = shell.loop_level(circle_loop(r), True, levels[0][1].z)
+            g1 = shell.sweep_loop(g0, levels[1][0].z, 0.0)
+            shell.cap([g0], [levels[0][1]], up=True)
+            shell.cap([g1], [levels[1][0]], up=False)
         return shell.solid()
     shell.cap([bottom], [], up=False)
     shell.cap([top], [], up=True)
@@ -438,7 +444,12 @@ def lofted_solid(gear, check: bool = True) -> TopoDS_Solid:
     teeth = teeth_volume(gear)
     if getattr(gear.spec, "internal", False):
         plan_features(gear, blocks.face_width, internal=True)  # refuses all but the rim
-        expected = math.pi * (rim_diameter(gear) / 2) ** 2 * blocks.face_width - teeth
+        rim_r = rim_diameter(gear) / 2
+        expected = math.pi * rim_r**2 * blocks.face_width - teeth
+        if blocks.gap:
+            expected -= math.pi * ring_groove_radius(gear, rim_r) ** 2 * blocks.gap
+        solid, removed = _tip_edges(gear, solid, blocks.face_width)
+        expected -= removed
     else:
         solid, expected = _with_features(gear, solid, blocks, teeth)
     if check:
@@ -472,6 +483,25 @@ def _boolean(op, shape, tools: list, what: str):
         raise GearError(f"the {what} boolean failed on the lead-modified solid", what, None,
                         "a successful boolean")
     return bop.Shape()
+
+
+def _set_screws(solid, plan, b: float):
+    """The radial set-screw holes of :func:`gearcad.solid.cuts.apply_cuts` (one along +x at
+    mid-length of each hub) and their volume (mm^3)."""
+    from OCP.BRepPrimAPI import BRepPrimAPI_MakeCylinder
+    from OCP.gp import gp_Ax2, gp_Dir
+
+    from gearcad.solid.features import set_screw_volume
+
+    tools, removed = [], 0.0
+    for side in plan.hub_sides:
+        z_mid = b + plan.hub_length / 2 if side == "top" else -plan.hub_length / 2
+        tools.append(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0.0, 0.0, z_mid), gp_Dir(1, 0, 0)),
+                                              plan.set_screw / 2, plan.hub_radius + 1.0).Shape())
+        removed += set_screw_volume(plan.set_screw, plan.hub_radius, plan.loops["bore"])
+    from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut
+
+    return _boolean(BRepAlgoAPI_Cut, solid, tools, "set_screw"), removed
 
 
 def _with_features(gear, solid, blocks: LeadBlocks, teeth: float):
@@ -514,36 +544,64 @@ def _with_features(gear, solid, blocks: LeadBlocks, teeth: float):
         cutters += [_prism(loops, ((k, ()),), -1.0, b + 1.0) for k in plan.lights]
     solid = _boolean(BRepAlgoAPI_Cut, solid, cutters, "part feature")
     if plan.set_screw is not None:
-        body = SimpleNamespace(plan=dataclasses.replace(plan, tooth_chamfer=0.0),
-                               face_width=b)
-        solid, removed = apply_cuts(solid, body, gear)
+        solid, removed = _set_screws(solid, plan, b)
         expected -= removed
-    if plan.tooth_chamfer:
-        solid, removed = _chamfer(gear, solid, plan.tooth_chamfer, b)
-        expected -= removed
-    return solid, expected
+    solid, removed = _tip_edges(gear, solid, b)
+    return solid, expected - removed
 
 
-def _chamfer(gear, solid, size: float, b: float):
-    """The 45 degree tip chamfers at both faces (the unmodified solid's cutters) and the
-    volume they remove from the modified teeth: the integral over each chamfer's height of
-    the modified section's area outside the cone's radius (Gauss-Legendre, 4 x 6 points)."""
+def _tip_edges(gear, solid, b: float):
+    """The chamfer or round on the tip edges at both end faces, cut by the unmodified solid's
+    cutters (:func:`gearcad.solid.tip_cutters.cut_tip_edges`), and the volume it removes
+    from the modified teeth (mm^3): the integral over the cutter's height w of the area of
+    the section at that height beyond the cutter's radius (:mod:`gearcad.tip_edges`'s
+    quadrature, each node's section ``outline_at`` at its own height)."""
+    try:
+        from gearcad.solid.tip_cutters import cut_tip_edges
+        from gearcad.tip_edges import area_beyond_radius, tip_edge, tip_extreme
+    except ImportError:  # before the tip-edge modules: the chamfer of gearcad.solid.cuts
+        return _chamfer_before_tip_edges(gear, solid, b)
+
+    edge = tip_edge(gear.features)
+    if edge is None:
+        return solid, 0.0
+    solid, _ = cut_tip_edges(solid, gear, b)  # its volume is the unmodified outline's
+    internal = bool(getattr(gear.spec, "internal", False))
+    tip = tip_extreme(gear.outline, internal)
+    d, weights = edge.quadrature()
+    r = edge.size
+    heights = r - d if edge.kind == "chamfer" else r - np.sqrt(np.clip(
+        r * r - (r - d) ** 2, 0.0, None))  # w(d), the inverse of d(w)
+    removed = 0.0
+    for di, wi, hi in zip(d, weights, heights, strict=True):
+        rho = tip + di if internal else tip - di
+        for z_engine in (hi - b / 2, b / 2 - hi):
+            ol = outline_at_height(gear, z_engine)
+            removed += wi * float(area_beyond_radius(ol, [rho], internal)[0])
+    return solid, removed
+
+
+def _chamfer_before_tip_edges(gear, solid, b: float):
+    """The 45 degree tip chamfer with the cutter of the older gearcad.solid.cuts (until
+    gearcad.tip_edges lands; remove then)."""
+    size = float(gear.features.tooth_chamfer or 0.0)
+    if not size:
+        return solid, 0.0
     from gearcad.solid.cuts import _chamfer_tool, _cut
     from gearcad.solid.features import area_outside
 
     tip = float(np.max(np.hypot(*gear.outline.sample(0.0005).T)))
     for z_face, up in ((0.0, True), (b, False)):
         solid = _cut(solid, _chamfer_tool(tip, size, z_face, up), "tooth_chamfer")
-    x, w = np.polynomial.legendre.leggauss(6)
-    edges = np.linspace(0.0, size, 5)
+    x, w = np.polynomial.legendre.leggauss(8)
+    edges = np.linspace(0.0, size, 7)
     removed = 0.0
     for z0, z1 in zip(edges, edges[1:], strict=False):
         for xi, wi in zip(x, w, strict=True):
             h = z0 + (xi + 1) * (z1 - z0) / 2
-            rho = tip - size + h
             for z_engine in (h - b / 2, b / 2 - h):
                 removed += wi * (z1 - z0) / 2 * area_outside(outline_at_height(gear, z_engine),
-                                                             rho)
+                                                             tip - size + h)
     return solid, removed
 
 
