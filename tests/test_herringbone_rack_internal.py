@@ -393,3 +393,28 @@ def test_freecad_herringbone_rack_and_ring(freecad_made, name):
 def test_freecad_groove_without_material_is_refused(freecad_made, name):
     error = freecad_made[name].get("error", "")
     assert "GearError" in error and "herringbone_gap" in error, freecad_made[name]
+
+
+def test_cli_check_pair_herringbone_rack(capsys):
+    """``gearcad check-pair --herringbone --mate-rack``: both parts double helical; the sweep
+    passes with the designed backlash (A_sn1 + A_sn2) / cos(beta)."""
+    import json
+
+    from gearcad.cli.main import main
+
+    rc = main(["check-pair", "--teeth", "18", "--module", "2", "--helix-angle", "20",
+               "--hand", "left", "--face-width", "20", "--thickness-allowance", "0.1",
+               "--herringbone", "--herringbone-gap", "4", "--mate-rack", "--mate-teeth", "14",
+               "--mate-thickness-allowance", "0.04", "--steps", "6", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    designed = 0.14 / math.cos(math.radians(20))
+    assert rc == 0 and out["passed"], out["failures"]
+    assert out["kind"] == "rack" and out["method"] == "meshes"
+    assert abs(out["min_backlash"] - designed) <= max(0.002, 0.02 * designed)
+    # one herringbone part alone does not mesh: the CLI gives both the setting
+    from gearcad.mesh.interference import check_pair
+
+    with pytest.raises(GearError) as e:
+        check_pair(gearcad.Gear(18, 2, helix_angle=20, hand="left", herringbone=True),
+                   gearcad.Rack(14, 2, helix_angle=20))
+    assert e.value.parameter == "herringbone"

@@ -13,6 +13,8 @@ EXAMPLES = """examples:
   gearcad check-pair --teeth 20 --module 2 --helix-angle 15 --mate-teeth 40 \\
       --thickness-allowance 0.1 --mate-thickness-allowance 0.1 --steps 60
   gearcad check-pair --teeth 20 --module 2 --mate-teeth 40 --center-distance 59.8 --png worst.png
+  gearcad check-pair --teeth 18 --module 2 --helix-angle 20 --hand left --face-width 20 \
+      --herringbone --herringbone-gap 4 --mate-rack --mate-teeth 14 --json
 exit status: 0 the pair passed, 1 it interferes or binds, 2 bad input.
 """
 
@@ -40,6 +42,11 @@ def register(sub: argparse._SubParsersAction) -> None:
                       help="the mate is a rack of --mate-teeth teeth (opposite hand)")
     m.add_argument("--mate-rim-diameter", type=float, default=None,
                    help="internal mate: outside diameter of the ring, mm")
+    h = p.add_argument_group("herringbone (both gears)")
+    h.add_argument("--herringbone", action="store_true",
+                   help="both gears (or pinion and rack) double helical, halves of opposite hand")
+    h.add_argument("--herringbone-gap", type=float, default=0.0,
+                   help="axial gap (groove) between the herringbone halves, mm")
     s = p.add_argument_group("sweep")
     s.add_argument("--center-distance", type=float, default=None,
                    help="operating centre distance a, mm (default: zero-backlash a for x1+x2)")
@@ -80,18 +87,27 @@ def mate_kwargs(args: argparse.Namespace, kwargs1: dict) -> dict:
     return kw
 
 
-def mate_part(args: argparse.Namespace, kwargs1: dict):
-    """The mate: a :class:`gearcad.Gear` (external or internal) or a :class:`gearcad.Rack`."""
+def herringbone_kwargs(args: argparse.Namespace) -> dict:
+    """``herringbone`` / ``herringbone_gap`` for both gears of the pair (empty without
+    --herringbone)."""
+    if not getattr(args, "herringbone", False):
+        return {}
+    return {"herringbone": True, "herringbone_gap": float(args.herringbone_gap or 0.0)}
+
+
+def mate_part(args: argparse.Namespace, kwargs1: dict, **features):
+    """The mate: a :class:`gearcad.Gear` (external or internal) or a :class:`gearcad.Rack`;
+    ``features``: part features of the mate (the pair's herringbone settings)."""
     kw = mate_kwargs(args, kwargs1)
     if getattr(args, "mate_rack", False):
         from gearcad.cli.options import RACK_KEYS
         from gearcad.rack import Rack
 
         kw.pop("tip_diameter", None)
-        return Rack(**{k: v for k, v in kw.items() if k in RACK_KEYS})
+        return Rack(**{k: v for k, v in kw.items() if k in RACK_KEYS}, **features)
     from gearcad.gear import Gear
 
-    return Gear(**kw)
+    return Gear(**kw, **features)
 
 
 
@@ -104,8 +120,9 @@ def run(args: argparse.Namespace) -> int:
     if args.mate_teeth is None:
         raise GearError("--mate-teeth is required", "mate_teeth", None, "a tooth count")
     kw1 = gear_kwargs(args)
-    g1 = Gear(**kw1)
-    g2 = mate_part(args, kw1)
+    herringbone = herringbone_kwargs(args)
+    g1 = Gear(**kw1, **herringbone)
+    g2 = mate_part(args, kw1, **herringbone)
     meshes = {"auto": None, "yes": True, "no": False}[args.meshes]
     result = check_pair(g1, g2, args.center_distance, steps=args.steps,
                         tolerance=args.tolerance, meshes=meshes)
