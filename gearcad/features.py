@@ -45,7 +45,10 @@ class PartFeatures:
         web_thickness: a recessed web of this thickness between rim and hub, or None.
         web_rim_diameter: inner diameter of the rim around the web (default root - 4 m).
         lightening_holes: number of round holes in the web (0 = none).
-        tooth_chamfer: chamfer size on the tooth end edges (tip edges), or 0.
+        tooth_chamfer: 45 degree chamfer on the tip edges at both tooth ends (leg, mm), or 0.
+        tooth_round: round of this radius on the tip edges at both tooth ends (mm), or 0
+            (a quarter circle tangent to the tip cylinder and the end face; excludes
+            tooth_chamfer; see :mod:`gearcad.tip_edges`).
         herringbone: double helical, the halves of opposite hand.
         herringbone_gap: axial gap between the two halves.
     """
@@ -62,6 +65,7 @@ class PartFeatures:
     web_rim_diameter: float | None = None
     lightening_holes: int = 0
     tooth_chamfer: float = 0.0
+    tooth_round: float = 0.0
     herringbone: bool = False
     herringbone_gap: float = 0.0
 
@@ -108,7 +112,16 @@ class PartFeatures:
             if hole is not None:
                 require(self.hub_diameter > hole, "hub_diameter", self.hub_diameter,
                         f"must be larger than the bore {hole:g} mm")
-        require(self.tooth_chamfer >= 0, "tooth_chamfer", self.tooth_chamfer, "must be >= 0")
+        for name in ("tooth_chamfer", "tooth_round"):
+            v = getattr(self, name)
+            require(require_finite(name, v) >= 0, name, v, "must be >= 0 mm")
+            if v and face_width is not None:
+                require(v < face_width / 2, name, v,
+                        f"must be < face_width / 2 = {face_width / 2:.4g} mm")
+        if self.tooth_chamfer and self.tooth_round:
+            raise GearError("tooth_chamfer and tooth_round exclude each other (one edge "
+                            "treatment)", "tooth_round", self.tooth_round,
+                            "0 with a tooth_chamfer")
         require(self.herringbone_gap >= 0, "herringbone_gap", self.herringbone_gap,
                 "must be >= 0")
         if self.herringbone_gap:

@@ -18,7 +18,14 @@ Cut by booleans afterwards (their volumes computed by quadrature of the exact sh
 * set screw: a radial hole of ``set_screw`` diameter along +x at mid-length of each hub;
 * tooth chamfer: a 45 degree cone at both ends of the teeth, from the tip radius r_a down to
   r_a - ``tooth_chamfer`` at the end face (the removed volume integrates the outline's area
-  outside radius rho, (1/2) * integral of (r^2 - rho^2)+ dphi, over the chamfer height).
+  outside radius rho, (1/2) * integral of (r^2 - rho^2)+ dphi, over the chamfer height);
+* tooth round: a torus section ring, outside the quarter circle of radius ``tooth_round``
+  tangent to the tip cylinder and the end face, rho(w) = r_a - R + sqrt(R^2 - (R - w)^2)
+  at the height w above the face (same integral with this rho);
+* both also on internal gears (tip at the smallest radius: the cutter removes material
+  inside r_a + c at the face, opening inwards) and racks (a prism along x on the tip plane
+  y = h_a). Cutters: :mod:`gearcad.solid.tip_cutters`; profiles and volumes:
+  :mod:`gearcad.tip_edges` (shared with the mesh and FreeCAD backends).
 """
 
 from __future__ import annotations
@@ -149,10 +156,10 @@ def plan_features(gear, face_width: float, internal: bool, root_radius: float | 
     m = gear.spec.normal_module
     plan = FeaturePlan(face_width)
     body_only = (f.bore, f.hex_bore, f.hub_diameter, f.set_screw, f.web_thickness)
-    if internal:
-        if any(v is not None for v in body_only) or f.tooth_chamfer or f.keyway:
-            raise GearError("bores, hubs, webs and chamfers are for external gears",
-                            "internal", True, "no part features but the rim")
+    if internal:  # tip edge chamfers/rounds are cut afterwards (gearcad.solid.tip_cutters)
+        if any(v is not None for v in body_only) or f.keyway or f.lightening_holes:
+            raise GearError("bores, hubs and webs are for external gears",
+                            "internal", True, "no part features but the rim and tip edges")
         return plan
     bore, extent = _bore_loop(f, m)
     if bore is not None:
@@ -279,7 +286,9 @@ def area_outside(outline, rho: float, per_segment: int = 4000) -> float:
 
 def chamfer_volume(outline, tip_radius: float, size: float) -> float:
     """Volume (mm^3) a 45 degree tip chamfer of ``size`` removes at one end: integral over
-    z in [0, size] of area_outside(tip_radius - size + z) (Gauss-Legendre, 4 x 6 points)."""
+    z in [0, size] of area_outside(tip_radius - size + z) (Gauss-Legendre, 4 x 6 points).
+    The backends use :func:`gearcad.tip_edges.removed_volume` (chamfer and round, external,
+    internal, rack); this one is kept for callers of the old name."""
     x, w = np.polynomial.legendre.leggauss(6)
     edges = np.linspace(0.0, size, 5)
     total = 0.0

@@ -8,6 +8,8 @@ The volume is integrated face by face (divergence theorem, F = p/3 about the ori
 * cylinders: in closed form along their boundary (Green's theorem in (u, v));
 * planes: (1/3) (O . N) x area, the area by Green's theorem along the edges (lines and arcs
   in closed form, B-splines by Gauss-Legendre on every knot span);
+* tori (tip edge rounds): ``BRepGProp_Vinert`` with its adaptive rule (Eps 1e-9): the
+  default rule was off by 1e-3 mm^3 on a round of a z=15 m=1 helical gear (1.1e-6 of it);
 * every other face (cones, trimmed B-splines and extrusions): OCC's ``BRepGProp_Vinert``
   with its default rule, about the origin (exact to ~1e-8 here).
 
@@ -42,6 +44,7 @@ from OCP.GeomAbs import (
     GeomAbs_Cylinder,
     GeomAbs_Plane,
     GeomAbs_SurfaceOfExtrusion,
+    GeomAbs_Torus,
 )
 from OCP.gp import gp_Pnt, gp_Pnt2d, gp_Vec, gp_Vec2d
 from OCP.TColStd import TColStd_Array1OfReal
@@ -93,6 +96,9 @@ def solid_volume(shape: TopoDS_Shape) -> float:
                 continue
         if kind == GeomAbs_Cylinder:
             total += _cylinder_face_volume(face)
+        elif kind == GeomAbs_Torus:  # the default rule is off by ~1e-3 mm^3 on some rounds
+            total += BRepGProp_Vinert(BRepGProp_Face(face), BRepGProp_Domain(face), _ORIGIN,
+                                      _ORIGIN, 1e-9).Mass()
         else:  # OCC's default rule, one face at a time about the origin
             total += BRepGProp_Vinert(BRepGProp_Face(face), BRepGProp_Domain(face), _ORIGIN,
                                       _ORIGIN).Mass()

@@ -1,0 +1,162 @@
+"""Chamfer and round on the tip edges at both tooth ends: external and internal gears, racks.
+
+Sources, written out here from geometry (independent of gearcad.tip_edges' quadrature):
+
+* round of radius R, the quarter circle tangent to the end face (w = 0) and to the tip
+  cylinder r = r_a, centre (r_a - R, w = R): the surface lies at
+  rho(w) = r_a - R + sqrt(R^2 - (R - w)^2) for 0 <= w <= R (internal: r_a + R - sqrt(...);
+  rack: y = h_a - R + sqrt(...)); 45 degree chamfer c: rho(w) = r_a - c + w. The circle is
+  built with the radius R (1 + 1e-4) about the same centre (crossing instead of touching the
+  end face and tip cylinder, documented in gearcad.tip_edges), so R' replaces R under the
+  square root here too;
+* the removed volume per end is int_0^s A(w) dw, A the section area beyond the surface:
+  here A comes from a dense polygon of the exact outline (outline.sample(2e-5)) on a uniform
+  grid of rays (gears) or by clipping the polygon's edges to y > eta (racks), and the
+  integral over w is a midpoint rule on 400 cells (not the backend's Gauss panels);
+* a disc-only cross-check in closed form (test_round_and_chamfer_closed_form_on_a_disc).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import gearcad
+from gearcad.errors import GearError
+
+pytest.importorskip("OCP")
+
+from gearcad.solid.build import checked_solid  # noqa: E402
+from gearcad.solid.check import solid_volume  # noqa: E402
+
+REL = 1e-6
+
+
+SLACK = 1e-4  # the designed tube radius R (1 + 1e-4) (gearcad.tip_edges, module notes)
+
+
+def rho_round(w, tip, r, internal=False, slack=SLACK):
+    """The round's surface radius at height w above the end face (mm), never beyond the tip."""
+    rt = r * (1 + slack)
+    d = np.maximum(r - np.sqrt(np.clip(rt * rt - (r - w) ** 2, 0.0, None)), 0.0)
+    return tip + d if internal else tip - d
+
+
+def rho_chamfer(w, tip, c, internal=False):
+    return tip + (c - w) if internal else tip - (c - w)
+
+
+def area_beyond(outline, rho, internal=False, rays=20000):
+    """Section area beyond radius rho (outside it; inside for internal) from a dense polygon
+    of the outline and uniform rays over one pitch (the outline is a single-valued r(phi) near
+    the tips)."""
+    pts = outline.sample(2e-5)
+    r = np.hypot(pts[:, 0], pts[:, 1])
+    phi = np.arctan2(pts[:, 1], pts[:, 0])
+    pitch = 2 * math.pi / outline.repeats
+    sel = np.abs(phi) < 0.75 * pitch
+    order = np.argsort(phi[sel])
+    grid = (np.arange(rays) + 0.5) / rays * pitch - pitch / 2
+    radius = np.interp(grid, phi[sel][order], r[sel][order])
+    rho = np.asarray(rho, dtype=float)[:, None]
+    f = (rho**2 - radius**2) if internal else (radius**2 - rho**2)
+    return outline.repeats * np.sum(0.5 * np.maximum(f, 0.0), axis=1) * pitch / rays
+
+
+def removed_per_end(outline, tip, size, kind, internal=False, cells=400):
+    w = (np.arange(cells) + 0.5) / cells * size
+    rho = (rho_round if kind == "round" else rho_chamfer)(w, tip, size, internal)
+    return float(np.sum(area_beyond(outline, rho, internal)) * size / cells)
+
+
+class _Disc:
+    """A 'gear' of one round tip land: the circle of radius a as one arc segment."""
+
+    def __init__(self, a):
+        from gearcad.geometry.segments import Arc
+
+        self.pattern = (Arc((0.0, 0.0), a, 0.0, 2 * math.pi),)
+        self.repeats = 1
+
+
+def test_round_and_chamfer_closed_form_on_a_disc():
+    """On a disc of radius a (its rim as the tip) the round removes
+    pi int_0^R (a^2 - rho^2) dw; with w = R (1 - cos t), rho = a - R + R sin t:
+    pi R [ (a^2 - (a - R)^2) - 2 (a - R) R pi/4 - R^2 2/3 ] (int sin = 1, sin^2 = pi/4,
+    sin^3 = 2/3); the chamfer c removes pi int_0^c (a^2 - (a - c + w)^2) dw
+    = pi [a^2 c - ((a)^3 - (a - c)^3) / 3]."""
+    from gearcad.tip_edges import TipEdge, removed_volume
+
+    a, r = 20.0, 1.5
+    closed = math.pi * r * ((a * a - (a - r) ** 2) - 2 * (a - r) * r * math.pi / 4
+                            - r * r * 2 / 3)
+    # R' = R (1 + 1e-4) keeps a layer ~1e-4 R thick along the arc (pi R / 2) of the removed
+    # corner (area (1 - pi/4) R^2): 1e-4 x (pi/2) / (1 - pi/4) = 7.3e-4 of it
+    v = removed_volume(TipEdge("round", r), _Disc(a), a)
+    assert 0.0 < closed - v <= 8e-4 * closed
+    cone = math.pi * (a * a * r - (a**3 - (a - r) ** 3) / 3)
+    assert removed_volume(TipEdge("chamfer", r), _Disc(a), a) == pytest.approx(cone, rel=1e-7)
+    # and the test's own integration below agrees with the closed form
+    w = (np.arange(200000) + 0.5) / 200000 * r
+    numeric = float(np.sum(math.pi * (a * a - rho_round(w, a, r, slack=0.0) ** 2)) * r / 200000)
+    assert numeric == pytest.approx(closed, rel=1e-6)
+    with_slack = float(np.sum(math.pi * (a * a - rho_round(w, a, r) ** 2)) * r / 200000)
+    assert removed_volume(TipEdge("round", r), _Disc(a), a) == pytest.approx(with_slack,
+                                                                           rel=1e-6)
+
+
+@pytest.mark.parametrize("kw, size", [
+    (dict(teeth=14, module=1.0, face_width=5.0), 0.3),
+    (dict(teeth=15, module=1.0, face_width=6.0, helix_angle=15.0, hand="left"), 0.4),
+])
+def test_round_solid_volume_and_section(kw, size):
+    from OCP.BRepAdaptor import BRepAdaptor_Curve
+    from OCP.BRepAlgoAPI import BRepAlgoAPI_Section
+    from OCP.gp import gp_Dir, gp_Pln, gp_Pnt
+    from OCP.TopAbs import TopAbs_EDGE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    g = gearcad.Gear(**kw, tooth_round=size)
+    tip = g.spec.reference_tip_diameter / 2
+    b = kw["face_width"]
+    shape = checked_solid(g)  # valid, closed, one solid, volume = the backend's own sum
+    expected = g.outline.area() * b - 2 * removed_per_end(g.outline, tip, size, "round")
+    assert solid_volume(shape) == pytest.approx(expected, rel=REL)
+    # the section at w = R/2 above the bottom face reaches rho(R/2) and no further
+    for z in (size / 2, b - size / 2):
+        sec = BRepAlgoAPI_Section(shape, gp_Pln(gp_Pnt(0, 0, z), gp_Dir(0, 0, 1)))
+        sec.Build()
+        ex = TopExp_Explorer(sec.Shape(), TopAbs_EDGE)
+        r_max = 0.0
+        while ex.More():
+            c = BRepAdaptor_Curve(TopoDS.Edge_s(ex.Current()))
+            for t in np.linspace(c.FirstParameter(), c.LastParameter(), 41):
+                p = c.Value(t)
+                r_max = max(r_max, math.hypot(p.X(), p.Y()))
+            ex.Next()
+        limit = float(rho_round(size / 2, tip, size))
+        assert limit - 1e-4 < r_max <= limit + 1e-6
+
+
+def test_chamfer_and_round_exclude_each_other():
+    with pytest.raises(GearError) as info:
+        gearcad.Gear(teeth=20, module=2, tooth_chamfer=0.5, tooth_round=0.5)
+    assert info.value.parameter == "tooth_round"
+    assert "tooth_chamfer" in str(info.value)
+
+
+@pytest.mark.parametrize("kw, parameter, limit", [
+    (dict(tooth_round=4.6), "tooth_round", "tooth depth 4.5"),  # h = 2.25 m = 4.5 mm
+    (dict(tooth_chamfer=4.6), "tooth_chamfer", "tooth depth 4.5"),
+    (dict(tooth_round=2.6, face_width=5.0), "tooth_round", "face_width / 2 = 2.5"),
+    (dict(tooth_chamfer=2.5, face_width=5.0), "tooth_chamfer", "face_width / 2 = 2.5"),
+    (dict(tooth_round=-0.1), "tooth_round", ">= 0"),
+])
+def test_bad_sizes(kw, parameter, limit):
+    with pytest.raises(GearError) as info:
+        checked_solid(gearcad.Gear(teeth=20, module=2, **kw))
+    assert info.value.parameter == parameter
+    assert limit in str(info.value)
