@@ -160,3 +160,26 @@ def test_bad_sizes(kw, parameter, limit):
         checked_solid(gearcad.Gear(teeth=20, module=2, **kw))
     assert info.value.parameter == parameter
     assert limit in str(info.value)
+
+
+@pytest.mark.parametrize("kw", [
+    dict(teeth=14, module=1.0, face_width=5.0, tooth_round=0.3),
+    dict(teeth=16, module=1.0, face_width=6.0, helix_angle=20.0, tooth_chamfer=0.3),
+])
+def test_mesh_proof_and_volume_against_the_solid(kw):
+    """The mesh passes its proof and its volume equals the B-rep's within the proof's bound
+    (surface area x chord tolerance + the design's slack)."""
+    from gearcad.mesh import proved_mesh
+
+    g = gearcad.Gear(**kw)
+    pm = proved_mesh(g)
+    assert pm.proof.passed, pm.proof.defects
+    kind = "round" if "tooth_round" in kw else "chamfer"
+    assert any(f.startswith(kind) for f in pm.design.features)
+    brep = solid_volume(checked_solid(g))
+    assert abs(pm.proof.volume - brep) <= pm.proof.volume_bound
+    # and the independent integration of this file
+    size = kw.get("tooth_round") or kw["tooth_chamfer"]
+    tip = g.spec.reference_tip_diameter / 2
+    exact = g.outline.area() * kw["face_width"] - 2 * removed_per_end(g.outline, tip, size, kind)
+    assert abs(pm.proof.volume - exact) <= pm.proof.volume_bound

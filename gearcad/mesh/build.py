@@ -133,23 +133,6 @@ def _levels(z0: float, z1: float, angle0: float, angle1: float, max_step: float,
     return np.linspace(z0, z1, n + 1), np.linspace(angle0, angle1, n + 1)
 
 
-def _outside_area(loop: np.ndarray, radius: float, tolerance: float) -> float:
-    """Area (mm^2) of the polygon ``loop`` outside the circle of ``radius``."""
-    cs = m3d.CrossSection([loop])
-    disk = m3d.CrossSection([parts.circle(radius, tolerance)])
-    return (cs - disk).area()
-
-
-def _chamfer_volume(fine_loop: np.ndarray, tip_radius: float, size: float,
-                    tolerance: float) -> float:
-    """Volume a 45 degree tip chamfer of ``size`` removes from one face (mm^3): the integral
-    over the chamfer height of the outline area outside the cone's radius (6-point Gauss)."""
-    x, w = np.polynomial.legendre.leggauss(6)
-    z = 0.5 * size * (x + 1.0)
-    areas = [_outside_area(fine_loop, tip_radius - size + zi, tolerance) for zi in z]
-    return float(0.5 * size * np.dot(w, areas))
-
-
 def build_gear_mesh(gear, tolerance: float = DEFAULT_TOLERANCE, bottom_chamfer: float = 0.0,
                     ) -> tuple[m3d.Manifold, MeshDesign]:
     """The mesh of ``gear`` (z = 0 .. face width, tooth 0 on +x) and its design record.
@@ -270,25 +253,15 @@ def build_gear_mesh(gear, tolerance: float = DEFAULT_TOLERANCE, bottom_chamfer: 
             volume -= parts.set_screw_volume(hole, hub_r, rs)
             genus += 1
         built.append(f"set screw {feats.set_screw:g} x{len(sides)}")
-    chamfers = []
-    fine = None
-    if feats.tooth_chamfer:
-        chamfers += [(feats.tooth_chamfer, 0.0, True), (feats.tooth_chamfer, b, False)]
     if bottom_chamfer:
         require(require_finite("bottom_chamfer", bottom_chamfer) > 0, "bottom_chamfer",
                 bottom_chamfer, "must be >= 0 mm")
-        if not feats.tooth_chamfer or bottom_chamfer > feats.tooth_chamfer:
-            chamfers = [c for c in chamfers if not c[2]] + [(bottom_chamfer, 0.0, True)]
-    for size, zf, down in chamfers:
-        require(size < tip_r - root_r, "tooth_chamfer", size,
-                f"must be < the tooth depth {tip_r - root_r:.4g} mm")
-        cutters.append(parts.chamfer_cutter(tip_r, size, zf, down, tol))
-        if fine is None:
-            fine = outline.sample(tol / 20.0)
-        v = _chamfer_volume(fine, tip_r, size, tol / 20.0)
-        volume -= v
-        slack += 0.01 * v
-        built.append(f"chamfer {size:g} {'bottom' if down else 'top'}")
+    # chamfer or round on the tip edges (gearcad.tip_edges: exact removed volume)
+    edge_cutters, edge_volume, edge_names = parts.tip_edge_cuts(gear, b, tol, bottom_chamfer)
+    cutters += edge_cutters
+    volume -= edge_volume
+    slack += 1e-4 * edge_volume
+    built += edge_names
     if cutters:
         body = body - m3d.Manifold.batch_boolean(cutters, m3d.OpType.Add)
     if cutters or len(built) > 1 or gap:

@@ -162,3 +162,103 @@ def set_screw_volume(hole: HoleRegion | None, hub_radius: float, screw_radius: f
     length = np.clip(outer - inner, 0.0, None)
     dy = screw_radius * np.cos(phi) * 0.5 * math.pi
     return float(np.sum(w * chord * length * dy))
+
+
+def _edge_polygon(edge, margin: float, tolerance: float) -> list[tuple[float, float]]:
+    """The tip edge cutter's section (:meth:`gearcad.tip_edges.TipEdge.profile`) as a polygon
+    in (q, w); the arc as chords with sagitta <= ``tolerance`` (they lie towards its centre,
+    inside the material: the cutter cuts at most ``tolerance`` deeper than designed)."""
+    items = edge.profile(margin)
+    pts = [items[0][1]]
+    for item in items[1:]:
+        if item[0] == "line":
+            pts.append(item[1])
+            continue
+        r = edge.tube
+        c = (-edge.size, edge.size)  # the arc's centre
+        a0 = math.atan2(pts[-1][1] - c[1], pts[-1][0] - c[0])
+        a1 = math.atan2(item[1][1] - c[1], item[1][0] - c[0])
+        n = max(2, math.ceil(abs(a1 - a0) / (2.0 * math.acos(1.0 - min(tolerance, r) / r))))
+        for a in np.linspace(a0, a1, n + 1)[1:]:
+            pts.append((c[0] + r * math.cos(a), c[1] + r * math.sin(a)))
+    if np.allclose(pts[-1], pts[0]):
+        pts.pop()
+    return pts
+
+
+def _ccw(points: np.ndarray) -> np.ndarray:
+    x, y = points[:, 0], points[:, 1]
+    area = 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+    return points if area > 0 else points[::-1]
+
+
+def tip_edge_cutter(edge, tip: float, z_face: float, upward: bool, tolerance: float,
+                    internal: bool = False, margin: float = 1.0) -> m3d.Manifold:
+    """The ring that chamfers or rounds the tip edge of the end face at ``z_face`` (mm) of a
+    gear (``tip``: r_a; internal: the smallest radius, the cutter opening inwards);
+    ``upward``: the material lies above that face. ``edge``: a
+    :class:`gearcad.tip_edges.TipEdge`."""
+    s = 1.0 if upward else -1.0
+    sigma = -1.0 if internal else 1.0
+    pts = np.array([(tip + sigma * q, z_face + s * w)
+                    for q, w in _edge_polygon(edge, margin, tolerance)])
+    return revolve_rz([tuple(p) for p in _ccw(pts)], tolerance)
+
+
+def rack_tip_edge_cutter(edge, tip_height: float, z_face: float, upward: bool,
+                         x0: float, x1: float, tolerance: float, margin: float = 1.0
+                         ) -> m3d.Manifold:
+    """The prism along x (``x0`` .. ``x1``, mm) that chamfers or rounds a rack's tip edges
+    (tip plane y = ``tip_height``) on the end face at ``z_face``."""
+    s = 1.0 if upward else -1.0
+    pts = np.array([(tip_height + q, z_face + s * w)
+                    for q, w in _edge_polygon(edge, margin, tolerance)])
+    prism = m3d.CrossSection([_ccw(pts)]).extrude(x1 - x0)  # section (y, z), along +x
+    return prism.transform(np.array([[0.0, 0.0, 1.0, x0], [1.0, 0.0, 0.0, 0.0],
+                                     [0.0, 1.0, 0.0, 0.0]]))
+
+
+def tip_edge_cuts(gear, face_width: float, tolerance: float, bottom_chamfer: float = 0.0
+                  ) -> tuple[list[m3d.Manifold], float, list[str]]:
+    """(cutters, removed volume in mm^3, names) for the tip edge chamfer or round of ``gear``
+    (gear, internal gear or rack) on both end faces; ``bottom_chamfer`` (printing, mm)
+    replaces the bottom face's treatment when there is none or it is a smaller chamfer, and
+    always when it is a round (a chamfer is what elephant's foot asks for)."""
+    from gearcad.tip_edges import TipEdge, check_size, removed_volume, tip_edge, tip_extreme
+
+    edge = tip_edge(gear.features)
+    spec = gear.spec
+    outline = gear.outline
+    rack = hasattr(spec, "rack_length")
+    internal = bool(getattr(spec, "internal", False))
+    b = face_width
+    faces = [] if edge is None else [(edge, 0.0, True), (edge, b, False)]
+    if bottom_chamfer:
+        if edge is None or edge.kind == "round" or bottom_chamfer > edge.size:
+            faces = [f for f in faces if not f[2]] + [
+                (TipEdge("chamfer", float(bottom_chamfer)), 0.0, True)]
+    if not faces:
+        return [], 0.0, []
+    tip = tip_extreme(outline, internal, rack)
+    if rack:
+        depth = float(gear.data["tip_height"] - gear.data["root_height"])
+    else:
+        depth = abs(spec.reference_tip_diameter - spec.reference_root_diameter) / 2.0
+    cutters, removed, names = [], 0.0, []
+    volumes: dict = {}
+    for e, zf, up in faces:
+        check_size(e, depth, b)
+        margin = min(1.0, 0.5 * (depth - e.size))
+        if rack:
+            x = outline.sample(0.01)[:, 0]
+            slide = abs(math.tan(spec.beta)) * b
+            cutters.append(rack_tip_edge_cutter(e, tip, zf, up, float(np.min(x)) - slide - 1.0,
+                                                float(np.max(x)) + slide + 1.0, tolerance,
+                                                margin))
+        else:
+            cutters.append(tip_edge_cutter(e, tip, zf, up, tolerance, internal, margin))
+        if e not in volumes:
+            volumes[e] = removed_volume(e, outline, tip, internal, rack)
+        removed += volumes[e]
+        names.append(f"{e.kind} {e.size:g} {'bottom' if up else 'top'}")
+    return cutters, removed, names
