@@ -183,3 +183,24 @@ def test_mesh_proof_and_volume_against_the_solid(kw):
     tip = g.spec.reference_tip_diameter / 2
     exact = g.outline.area() * kw["face_width"] - 2 * removed_per_end(g.outline, tip, size, kind)
     assert abs(pm.proof.volume - exact) <= pm.proof.volume_bound
+
+
+def test_cli_tooth_round_to_3mf(tmp_path, capsys):
+    import zipfile
+
+    from gearcad.cli.gear_cmd import feature_kwargs
+    from gearcad.cli.main import build_parser, main
+
+    args = build_parser().parse_args(["gear", "--teeth", "14", "--module", "1",
+                                      "--tooth-round", "0.3", "-o", "x.step"])
+    assert feature_kwargs(args) == {"tooth_round": 0.3}
+    out = tmp_path / "g.3mf"
+    assert main(["gear", "--teeth", "14", "--module", "1", "--face-width", "5",
+                 "--tooth-round", "0.3", "-o", str(out)]) == 0
+    with zipfile.ZipFile(out) as z:
+        text = z.read(next(n for n in z.namelist() if n.endswith(".model"))).decode()
+    assert "tooth_round" in text and "round 0.3 bottom" in text
+    bad = main(["gear", "--teeth", "14", "--module", "1", "--tooth-round", "0.3",
+                "--tooth-chamfer", "0.3", "-o", str(tmp_path / "bad.3mf")])
+    assert bad == 2 and not (tmp_path / "bad.3mf").exists()
+    assert "tooth_round" in capsys.readouterr().err

@@ -55,6 +55,8 @@ PART_OPTIONS = (
     ("lightening_holes", "--lightening-holes", int, "number of holes through the web"),
     ("tooth_chamfer", "--tooth-chamfer", float, "45 degree chamfer at the tooth tips on both "
      "faces, mm"),
+    ("tooth_round", "--tooth-round", float, "round of this radius on the tip edges at both "
+     "faces, mm (instead of --tooth-chamfer)"),
 )
 
 
