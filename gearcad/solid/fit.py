@@ -75,10 +75,15 @@ def _samples(knots: np.ndarray, per_span: int) -> np.ndarray:
 
 
 def _span_errors(segment: Segment, knots: np.ndarray, t: np.ndarray, degree: int,
-                 poles: np.ndarray, per_span: int) -> tuple[np.ndarray, float]:
-    """Largest deviation per span (parameter-matched, ``per_span`` points each) and overall."""
-    sc = _samples(knots, per_span)
-    err = np.linalg.norm(basis_matrix(t, degree, sc) @ poles - segment.points(sc), axis=1)
+                 poles: np.ndarray, per_span: int, basis: np.ndarray | None = None,
+                 exact: np.ndarray | None = None) -> tuple[np.ndarray, float]:
+    """Largest deviation per span (parameter-matched, ``per_span`` points each) and overall;
+    ``basis`` and ``exact`` (the basis values and segment points at those parameters) when
+    the caller has them already."""
+    if basis is None or exact is None:
+        sc = _samples(knots, per_span)
+        basis, exact = basis_matrix(t, degree, sc), segment.points(sc)
+    err = np.linalg.norm(basis @ poles - exact, axis=1)
     span_err = np.maximum(err[:-1].reshape(-1, per_span).max(axis=1), err[-1])
     return span_err, float(err.max())
 
@@ -87,14 +92,17 @@ def fit_segment(segment: Segment, tolerance: float, degree: int = DEGREE,
                 max_spans: int = 512) -> SplineFit:
     """Fit ``segment`` (parameter s in [0, 1]) within ``tolerance`` mm."""
     knots = np.array([0.0, 1.0])
-    p0, p1 = segment.points(np.array([0.0, 1.0]))
     d0, d1 = segment.derivatives(np.array([0.0, 1.0]))
     while True:
         t = full_knots(knots, degree)
         n = len(t) - degree - 1
-        s = _samples(knots, max(_FIT_PER_SPAN, 2 * degree))
-        a = basis_matrix(t, degree, s)
-        y = segment.points(s)
+        s = _samples(knots, max(_FIT_PER_SPAN, 2 * degree))  # 0 and 1 included
+        sc = _samples(knots, _COARSE_PER_SPAN)
+        # the fitted points and the coarse check's in one evaluation each
+        both = np.concatenate([s, sc])
+        a_both, y_both = basis_matrix(t, degree, both), segment.points(both)
+        a, y = a_both[:len(s)], y_both[:len(s)]
+        p0, p1 = y[0], y[-1]
         poles = np.zeros((n, 2))
         poles[0], poles[-1] = p0, p1
         # clamped end derivative: C'(0) = degree / (t[degree+1] - t[1]) * (P1 - P0)
@@ -106,7 +114,8 @@ def fit_segment(segment: Segment, tolerance: float, degree: int = DEGREE,
             rhs = y - a[:, fixed] @ poles[fixed]
             poles[free] = np.linalg.lstsq(a[:, free], rhs, rcond=None)[0]
         # a coarse check between the fitted points first; the dense one only to accept
-        span_err, worst = _span_errors(segment, knots, t, degree, poles, _COARSE_PER_SPAN)
+        span_err, worst = _span_errors(segment, knots, t, degree, poles, _COARSE_PER_SPAN,
+                                       a_both[len(s):], y_both[len(s):])
         if worst <= tolerance:
             span_err, worst = _span_errors(segment, knots, t, degree, poles, _CHECK_PER_SPAN)
         if worst <= tolerance or len(knots) - 1 >= max_spans:

@@ -206,10 +206,17 @@ class ProfileLoop:
         return out
 
     def area(self) -> float:
-        """Signed enclosed area of the fitted loop, mm^2 (positive counter-clockwise)."""
+        """Signed enclosed area of the fitted loop, mm^2 (positive counter-clockwise);
+        computed once (the loop is immutable)."""
+        cached = self.__dict__.get("_area")
+        if cached is not None:
+            return cached
         if self.step_angle and not any(self.step_offset) and not self.closing:
-            return self.repeats * sum(c.area_integral() for c in self.pattern)
-        return sum(c.area_integral() for c in self.curves)
+            value = self.repeats * sum(c.area_integral() for c in self.pattern)
+        else:
+            value = sum(c.area_integral() for c in self.curves)
+        object.__setattr__(self, "_area", value)
+        return value
 
     def reversed(self) -> ProfileLoop:
         """The loop traversed the other way (same curves, same pattern structure for a
@@ -238,7 +245,12 @@ class ProfileLoop:
 
     def counter_clockwise(self) -> ProfileLoop:
         """This loop, or its reverse, so that it runs counter-clockwise."""
-        return self if self.area() > 0 else self.reversed()
+        area = self.area()
+        if area > 0:
+            return self
+        out = self.reversed()
+        object.__setattr__(out, "_area", -area)  # the same curves the other way round
+        return out
 
 
 def line_curve(a: tuple[float, float], b: tuple[float, float]) -> ProfileCurve:

@@ -23,6 +23,7 @@ from OCP.TopExp import TopExp_Explorer
 from OCP.TopoDS import TopoDS, TopoDS_Solid
 
 from gearcad.errors import GearError
+from gearcad.solid.located import can_locate, located_prism
 from gearcad.solid.profile import ProfileLoop, polygon
 from gearcad.solid.sweep import LevelLoop, ShellBuilder
 
@@ -122,6 +123,11 @@ class StackBuilder:
         """One straight zone with one region: its planar face swept by OCC's prism (the same
         faces as the general path: planes, cylinders, extrusions, built in C++)."""
         (outer, holes), = zone.regions
+        keys = [outer, *holes]
+        if all(can_locate(self.loops[k].loop) for k in keys):
+            def turned(k):
+                return (self.loops[k].loop, zone.angle0 if self.loops[k].twists else 0.0)
+            return located_prism(turned(outer), [turned(h) for h in holes], zone.z0, zone.z1)
         levels = []
         for key, hole in [(outer, False)] + [(h, True) for h in holes]:
             levels.append(self.shell.loop_level(self.loops[key].loop, hole, zone.z0,
