@@ -174,8 +174,12 @@ def test_feature_mesh_proof_and_brep_volume(built, name):
 
 
 def test_feature_gear_flanks_match_the_modified_section(built):
-    from tests.test_lead_modified_internal_herringbone import _exact_curves, _section_curves
-    from tests.test_lead_modified_solids import _flank_angles, _normal_factor
+    from tests.test_lead_modified_internal_herringbone import _exact_curves
+    from tests.test_lead_modified_solids import (
+        _flank_angles,
+        _normal_factor,
+        _solid_section_curves,
+    )
 
     g, solid = built("web_holes")
     spec = g.spec
@@ -185,7 +189,7 @@ def test_feature_gear_flanks_match_the_modified_section(built):
     got = {}
     for z in (0.0, B / 2):
         turn = rate * z
-        got[z] = np.array(_flank_angles(_section_curves(solid, z, turn), rp, turn))
+        got[z] = np.array(_flank_angles(_solid_section_curves(solid, z, turn), rp, turn))
         exact = np.array(_flank_angles(_exact_curves(g.outline_at(z - B / 2), turn), rp, turn))
         assert np.abs(got[z] - exact).max() * rp < 1 * UM
     assert (got[B / 2][0] - got[0.0][0]) * k == pytest.approx(C_BETA, abs=1 * UM)

@@ -27,7 +27,11 @@ pytest.importorskip("manifold3d")
 import gearcad  # noqa: E402
 from gearcad.solid.build import checked_solid  # noqa: E402
 from gearcad.solid.check import check_solid  # noqa: E402
-from tests.test_lead_modified_solids import _flank_angles, _normal_factor  # noqa: E402
+from tests.test_lead_modified_solids import (  # noqa: E402
+    _flank_angles,
+    _normal_factor,
+    _solid_section_curves,
+)
 
 UM = 1e-3  # mm
 B = 16.0
@@ -54,53 +58,10 @@ def _exact_curves(outline, turn):
     return [lambda t, seg=seg: m @ seg.points(np.array([t]))[0] for seg in outline.segments]
 
 
-def _section_curves(solid, z, centre, window=0.6):
-    """The solid's faces near the tooth centred at angle ``centre`` (their bounding box's
-    centre within ``window`` rad, spanning height z) cut by the plane at height z (OCC),
-    as callables t in [0, 1] -> (x, y): the full plane cut of a whole gear is slow."""
-    from OCP.Bnd import Bnd_Box
-    from OCP.BRep import BRep_Builder
-    from OCP.BRepAdaptor import BRepAdaptor_Curve
-    from OCP.BRepBndLib import BRepBndLib
-    from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE
-    from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS, TopoDS_Compound
-
-    from gearcad.solid.lofted import section_edges
-
-    builder = BRep_Builder()
-    near = TopoDS_Compound()
-    builder.MakeCompound(near)
-    ex = TopExp_Explorer(solid, TopAbs_FACE)
-    while ex.More():
-        face = ex.Current()
-        ex.Next()
-        box = Bnd_Box()
-        BRepBndLib.Add_s(face, box)
-        x0, y0, z0, x1, y1, z1 = box.Get()
-        if not z0 - 1e-6 <= z <= z1 + 1e-6:
-            continue
-        a = math.atan2(0.5 * (y0 + y1), 0.5 * (x0 + x1))
-        if abs(math.remainder(a - centre, 2 * math.pi)) < window:
-            builder.Add(near, face)
-    out = []
-    ex = TopExp_Explorer(section_edges(near, z), TopAbs_EDGE)
-    while ex.More():
-        c = BRepAdaptor_Curve(TopoDS.Edge_s(ex.Current()))
-        ex.Next()
-        t0, t1 = c.FirstParameter(), c.LastParameter()
-
-        def fn(t, c=c, t0=t0, t1=t1):
-            p = c.Value(t0 + (t1 - t0) * t)
-            return np.array([p.X(), p.Y()])
-        out.append(fn)
-    return out
-
-
 def _measure(spec, solid, z_solid, outline, turn):
     """(measured, exact) flank angles at the pitch radius of the tooth centred at ``turn``."""
     rp = spec.pitch_diameter / 2
-    measured = _flank_angles(_section_curves(solid, z_solid, turn), rp, turn)
+    measured = _flank_angles(_solid_section_curves(solid, z_solid, turn), rp, turn)
     exact = _flank_angles(_exact_curves(outline, turn), rp, turn)
     return np.array(measured), np.array(exact)
 

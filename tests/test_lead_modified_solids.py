@@ -72,17 +72,37 @@ def _flank_angles(curves, radius, centre):
     return upper, lower
 
 
-def _solid_section_curves(solid, z):
+def _solid_section_curves(solid, z, centre, window=0.6):
+    """The solid's faces near the tooth centred at angle ``centre`` (their bounding box's
+    centre within ``window`` rad, spanning height z) cut by the plane at height z (OCC),
+    as callables t in [0, 1] -> (x, y): the full plane cut of a whole gear is slow."""
+    from OCP.Bnd import Bnd_Box
+    from OCP.BRep import BRep_Builder
     from OCP.BRepAdaptor import BRepAdaptor_Curve
-    from OCP.TopAbs import TopAbs_EDGE
+    from OCP.BRepBndLib import BRepBndLib
+    from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE
     from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS
+    from OCP.TopoDS import TopoDS, TopoDS_Compound
 
     from gearcad.solid.lofted import section_edges
 
-    shape = section_edges(solid, z)
-    ex = TopExp_Explorer(shape, TopAbs_EDGE)
+    builder = BRep_Builder()
+    near = TopoDS_Compound()
+    builder.MakeCompound(near)
+    ex = TopExp_Explorer(solid, TopAbs_FACE)
+    while ex.More():
+        face = ex.Current()
+        ex.Next()
+        box = Bnd_Box()
+        BRepBndLib.Add_s(face, box)
+        x0, y0, z0, x1, y1, z1 = box.Get()
+        if not z0 - 1e-6 <= z <= z1 + 1e-6:
+            continue
+        a = math.atan2(0.5 * (y0 + y1), 0.5 * (x0 + x1))
+        if abs(math.remainder(a - centre, 2 * math.pi)) < window:
+            builder.Add(near, face)
     out = []
+    ex = TopExp_Explorer(section_edges(near, z), TopAbs_EDGE)
     while ex.More():
         c = BRepAdaptor_Curve(TopoDS.Edge_s(ex.Current()))
         ex.Next()
@@ -126,7 +146,7 @@ def _measure(gear, solid, z_solid):
     spec = gear.spec
     turn = _rate(spec) * z_solid
     rp = spec.pitch_diameter / 2
-    measured = _flank_angles(_solid_section_curves(solid, z_solid), rp, turn)
+    measured = _flank_angles(_solid_section_curves(solid, z_solid, turn), rp, turn)
     exact = _flank_angles(_exact_curves(gear, z_solid - B / 2, turn), rp, turn)
     return np.array(measured), np.array(exact)
 

@@ -20,6 +20,11 @@ largest turn of a point within a slab (first- and second-order terms of
 :mod:`gearcad.mesh.extrude`, taken without the diagonal choice), r the tip radius and the
 last term the departure of the point's true path from the straight interpolation (phi is not
 linear in z). Levels are placed at the end relief's kinks so phi is smooth in every zone.
+
+Internal gears: the sections reversed (the ring on their left) with the rim circle as a
+fixed loop of the same prism; herringbone: the lower half's sections and their mirror image
+(each half modified over its own width, :mod:`gearcad.lofted_sections`), a gap filled as the
+unmodified mesh does; part features and chamfers: the unmodified mesh's booleans.
 """
 
 from __future__ import annotations

@@ -22,6 +22,13 @@ measured at the same (s, z) at heights between the fitted ones, is within
 ``LOFT_TOLERANCE`` (1 micrometre). The other teeth are rigid rotations of the pattern (in OCC).
 The volume is checked against the integral of ``outline_at(z).area()`` over the face width
 (composite Simpson on each smooth zone), within the lateral area times the measured deviation.
+
+Internal gears: the same lofted faces, reversed (the ring's material lies outside them),
+with the rim cylinder and annular caps. Herringbone: each half is a block modified over its
+own width, the upper block the mirror image of the lower (:mod:`gearcad.lofted_sections`);
+without a gap the two blocks share the mid-plane edges, a gap gets the groove cylinder of the
+unmodified solid (inside the root, or outside it for a ring) with annular caps. Part
+features: booleans with the unmodified solid's loops (see :func:`lofted_solid`).
 """
 
 from __future__ import annotations
