@@ -30,6 +30,8 @@ import pytest
 pytest.importorskip("OCP")
 
 import manifold3d as m3d  # noqa: E402
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
 from OCP.Bnd import Bnd_Box  # noqa: E402
 from OCP.BRepAlgoAPI import BRepAlgoAPI_Section  # noqa: E402
 from OCP.BRepBndLib import BRepBndLib  # noqa: E402
@@ -237,6 +239,51 @@ def test_internal_herringbone_gap_mesh():
             math.degrees(2 * math.pi * turn / p_z))
         hole = m3d.CrossSection.circle(rim - 0.5, 720) - pm.manifold.slice(zz)
         assert (hole - turned).area() + (turned - hole).area() < 0.02 * z, zz
+
+
+# --- many parameter sets ------------------------------------------------------------------------
+@settings(max_examples=5, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(6, 20), st.sampled_from([1.0, 1.5, 3.0]), st.sampled_from([10.0, 25.0, 40.0]),
+       st.sampled_from(["right", "left"]), st.sampled_from([0.0, 0.15, 0.4]),
+       st.sampled_from([0.0, -0.3, 0.4]))
+def test_property_herringbone_racks(teeth, m, beta, hand, gap_share, shift):
+    """Solid valid with the exact volume, mesh proved with the same volume, for racks of
+    several sizes, helix angles, hands, gaps (a share of b = 8 m_n) and datum shifts."""
+    b = 8.0 * m
+    gap = gap_share * b
+    r = gearcad.Rack(teeth, m, helix_angle=beta, hand=hand, face_width=b, profile_shift=shift,
+                     herringbone=True, herringbone_gap=gap)
+    length = teeth * math.pi * m / math.cos(math.radians(beta))
+    # the bar below the groove: from the back (3 m_n below the root line) to GROOVE_DEPTH m_n
+    # below the root line, whatever the datum shift
+    expected = r.outline.area() * (b - gap) + length * (3.0 - GROOVE_DEPTH) * m * gap
+    assert check_solid(gear_body(r).solid, expected) == pytest.approx(expected, rel=VOLUME_REL)
+    pm = proved_mesh(r)
+    assert pm.proof.passed and pm.proof.genus == 0, pm.proof.defects
+    assert abs(pm.proof.volume - expected) <= pm.proof.volume_bound
+
+
+@settings(max_examples=4, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(36, 90), st.sampled_from([0.8, 1.0, 2.0]), st.sampled_from([12.0, 30.0]),
+       st.sampled_from(["right", "left"]), st.sampled_from([0.1, 0.3]))
+def test_property_internal_herringbone_gaps(teeth, m, beta, hand, gap_share):
+    b = 10.0 * m
+    gap = gap_share * b
+    try:
+        g = gearcad.Gear(teeth, m, internal=True, helix_angle=beta, hand=hand, face_width=b,
+                         herringbone=True, herringbone_gap=gap)
+        _ = g.outline  # generation may reject the case (shaper choice)
+    except GearError:
+        return
+    d = teeth * m / math.cos(math.radians(beta))
+    rim = d / 2 + 4.25 * m
+    groove = d / 2 + (1.25 + GROOVE_DEPTH) * m
+    expected = ((math.pi * rim**2 - g.outline.area()) * (b - gap)
+                + math.pi * (rim**2 - groove**2) * gap)
+    assert check_solid(gear_body(g).solid, expected) == pytest.approx(expected, rel=VOLUME_REL)
+    pm = proved_mesh(g)
+    assert pm.proof.passed and pm.proof.genus == 1, pm.proof.defects
+    assert abs(pm.proof.volume - expected) <= pm.proof.volume_bound
 
 
 # --- the pair -----------------------------------------------------------------------------------

@@ -280,11 +280,28 @@ def _no_part_features(gear, what: str) -> None:
     f = gear.features
     used = [k for k in ("bore", "hex_bore", "hub_diameter", "web_thickness", "set_screw")
             if getattr(f, k)]
-    if f.lightening_holes or f.tooth_chamfer or f.keyway:
-        used.append("lightening_holes/tooth_chamfer/keyway")
+    if f.lightening_holes or f.keyway:
+        used.append("lightening_holes/keyway")
     if used:
         raise GearError(f"{what} meshes have no {', '.join(used)}", used[0],
                         getattr(f, used[0], None), f"none on {what}")
+
+
+def _with_tip_edges(gear, body: m3d.Manifold, design: MeshDesign, tol: float
+                    ) -> tuple[m3d.Manifold, MeshDesign]:
+    """``body`` with the chamfer or round on its tip edges (a rack's or an internal gear's:
+    :func:`gearcad.mesh.parts.tip_edge_cuts`), its design updated; unchanged without one."""
+    from dataclasses import replace
+
+    cutters, removed, names = parts.tip_edge_cuts(gear, float(gear.spec.face_width), tol)
+    if not cutters:
+        return body, design
+    # the cutters cross the flanks and end faces (no grazing faces): no sliver cleanup, so
+    # the flank error stays the body's
+    body = body - m3d.Manifold.batch_boolean(cutters, m3d.OpType.Add)
+    return body, replace(design, volume=design.volume - removed,
+                         volume_slack=design.volume_slack + 1e-4 * removed,
+                         features=(*design.features, *names))
 
 
 def _rack_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
@@ -325,7 +342,15 @@ def _rack_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
             # meet the halves, which are moved by the same shear * half)
             bar = m3d.CrossSection([np.array([[x0, y_back], [x1, y_back], [x1, groove_y],
                                               [x0, groove_y]])])
-            pieces.append(bar.extrude(gap).translate((shear * half, 0.0, half)))
+            top = b - half  # the upper half's bottom, bit for bit (half + gap may differ)
+
+            def snap(v: np.ndarray, top: float = top) -> np.ndarray:
+                v = np.array(v, dtype=float)
+                v[:, 2] = np.where(v[:, 2] < 0.5, half, top)
+                v[:, 0] += shear * half
+                return v
+
+            pieces.append(bar.extrude(1.0).warp_batch(snap))
             volume += (x1 - x0) * (groove_y - y_back) * gap
             built.append(f"herringbone gap {gap:g}")
         else:
@@ -339,7 +364,7 @@ def _rack_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
     design = MeshDesign(name=name, tolerance=tol, flank_error=flank, chord_tolerance=chord,
                         twist_divisions=1, volume=volume, volume_slack=0.0,
                         genus=0, features=tuple(built))
-    return body, design
+    return _with_tip_edges(gear, body, design, tol)
 
 
 def _sheared(body: m3d.Manifold, shear: float) -> m3d.Manifold:
@@ -436,4 +461,4 @@ def _internal_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
                         flank_error=flank, chord_tolerance=plan.chord_tolerance,
                         twist_divisions=divisions, volume=volume, volume_slack=0.0, genus=1,
                         features=("internal", kind))
-    return body, design
+    return _with_tip_edges(gear, body, design, tol)
