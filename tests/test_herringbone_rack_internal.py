@@ -465,3 +465,27 @@ def test_cli_check_pair_herringbone_rack(capsys):
         check_pair(gearcad.Gear(18, 2, helix_angle=20, hand="left", herringbone=True),
                    gearcad.Rack(14, 2, helix_angle=20))
     assert e.value.parameter == "herringbone"
+
+
+def test_cli_internal_herringbone_gap_step_and_stl(tmp_path):
+    from OCP.IFSelect import IFSelect_RetDone
+    from OCP.STEPControl import STEPControl_Reader
+
+    from gearcad.cli.main import main
+
+    z, m, beta, b, gap = 48, 1.5, 20.0, 12.0, 3.0
+    args = ["gear", "--internal", "--teeth", "48", "--module", "1.5", "--helix-angle", "20",
+            "--face-width", "12", "--herringbone", "--herringbone-gap", "3"]
+    for ext in ("step", "stl"):
+        assert main([*args, "-o", str(tmp_path / f"ring.{ext}")]) == 0
+    g = gearcad.Gear(z, m, internal=True, helix_angle=beta, face_width=b, herringbone=True,
+                     herringbone_gap=gap)
+    d = z * m / math.cos(math.radians(beta))
+    rim, groove = d / 2 + 4.25 * m, d / 2 + (1.25 + GROOVE_DEPTH) * m
+    expected = ((math.pi * rim**2 - g.outline.area()) * (b - gap)
+                + math.pi * (rim**2 - groove**2) * gap)
+    reader = STEPControl_Reader()
+    assert reader.ReadFile(str(tmp_path / "ring.step")) == IFSelect_RetDone
+    reader.TransferRoots()
+    assert solid_volume(reader.OneShape()) == pytest.approx(expected, rel=VOLUME_REL)
+    assert (tmp_path / "ring.stl").stat().st_size > 84
