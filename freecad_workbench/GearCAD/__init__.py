@@ -22,8 +22,8 @@ ensure_engine()
 import gearcad  # noqa: E402  (needs ensure_engine first)
 from gearcad import GearError  # noqa: E402
 
-__all__ = ["GearError", "make_gear", "make_gear_pair", "make_internal_gear", "make_rack",
-           "icon_path"]
+__all__ = ["GearError", "make_cycloidal_gear", "make_cycloidal_pair", "make_gear",
+           "make_gear_pair", "make_internal_gear", "make_rack", "icon_path"]
 
 ICON_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "Resources", "icons")
 
@@ -121,5 +121,21 @@ def make_gear_pair(*args: Any, **kwargs: Any) -> Any:
     """Add a gear pair: two gears at the operating centre distance, teeth phased (see
     :func:`GearCAD.pair_feature.make_gear_pair`)."""
     from GearCAD.pair_feature import make_gear_pair as make
+
+    return make(*args, **kwargs)
+
+
+def make_cycloidal_gear(*args: Any, **kwargs: Any) -> Any:
+    """Add a cycloidal (clock) gear with the keywords of ``gearcad.cycloidal.CycloidalGear``
+    (see :func:`GearCAD.cycloidal_feature.make_cycloidal_gear`)."""
+    from GearCAD.cycloidal_feature import make_cycloidal_gear as make
+
+    return make(*args, **kwargs)
+
+
+def make_cycloidal_pair(*args: Any, **kwargs: Any) -> Any:
+    """Add a cycloidal wheel and pinion in mesh at the centre distance, phased (see
+    :func:`GearCAD.cycloidal_feature.make_cycloidal_pair`)."""
+    from GearCAD.cycloidal_feature import make_cycloidal_pair as make
 
     return make(*args, **kwargs)

@@ -51,6 +51,14 @@ COMMANDS = {
         "GearPair", "Gear pair",
         "Add two meshing gears at the operating centre distance, with a task panel for ratio, "
         "centre distance and shift split", "GearCAD.make_gear_pair()", edit=True),
+    "GearCAD_CycloidalGear": _AddFeature(
+        "CycloidalGear", "Cycloidal gear",
+        "Add a cycloidal clock gear (epicycloid addendum, hypocycloid dedendum)",
+        "GearCAD.make_cycloidal_gear()"),
+    "GearCAD_CycloidalPair": _AddFeature(
+        "CycloidalPair", "Cycloidal pair",
+        "Add a cycloidal wheel and pinion (BS 978-2 proportions) in mesh at their centre "
+        "distance", "GearCAD.make_cycloidal_pair()"),
 }
 
 TOOLBAR = list(COMMANDS)

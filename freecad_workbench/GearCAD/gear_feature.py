@@ -30,7 +30,8 @@ ZERO_IS_NONE = {"tip_diameter", "tool_module", "bore", "d_flat", "hex_bore", "hu
                 "set_screw", "web_thickness", "web_rim_diameter", "diametral_pitch",
                 "shaper_teeth", "shaper_tip_radius", "shaper_tip_diameter", "rim_diameter",
                 "rim_thickness", "tool_chamfer_height", "tool_chamfer_angle", "length",
-                "back_height"}
+                "back_height", "tip_relief", "tip_relief_start", "root_relief",
+                "root_relief_start"}
 
 #: Keywords of the Python API that set tool properties (after the tooth system fills them).
 TOOL_KEYWORDS = {"pressure_angle": "PressureAngle", "tool_addendum": "ToolAddendum",
@@ -38,9 +39,10 @@ TOOL_KEYWORDS = {"pressure_angle": "PressureAngle", "tool_addendum": "ToolAddend
                  "protuberance_angle": "ProtuberanceAngle"}
 
 EXTERNAL_PROPS = props.GEAR + props.TOOL + props.SHAPER + props.MODIFICATIONS \
-    + props.PART_FEATURES
+    + props.PROFILE_MODIFICATIONS + props.LEAD_MODIFICATIONS + props.PART_FEATURES
+# lead modifications of rings: the engine has outline_at(z), no solid backend builds them yet
 INTERNAL_PROPS = props.INTERNAL_GEAR + props.INTERNAL_TOOL + props.INTERNAL_SHAPER \
-    + props.INTERNAL_MODIFICATIONS
+    + props.INTERNAL_MODIFICATIONS + props.PROFILE_MODIFICATIONS
 
 
 # --- tool ---------------------------------------------------------------------------------------
@@ -239,8 +241,12 @@ class PartProxy(FeatureProxy):
     def solid(self, part: Any) -> Any:
         raise NotImplementedError
 
+    def engine_kwargs(self, obj: Any) -> dict[str, Any]:
+        """The engine's keywords from the properties (the cycloidal gear has its own)."""
+        return engine_kwargs(obj, self.PROPS)
+
     def build(self, obj: Any) -> tuple[Any, dict]:
-        kwargs = engine_kwargs(obj, self.PROPS)
+        kwargs = self.engine_kwargs(obj)
         key = repr(sorted(kwargs.items(), key=lambda kv: kv[0]))
         cached = getattr(self, "_last", None)
         if cached is not None and cached[0] == key and not obj.Shape.isNull():

@@ -162,6 +162,58 @@ MODIFICATIONS = (
          "tooth_chamfer"),
 )
 
+RELIEF_SHAPES = ("Linear", "Parabolic", "Arc")
+RELIEF_FLANKS = ("Both", "CCW", "CW")
+CROWNING_SHAPES = ("Parabolic", "Arc")
+
+#: Profile modifications (transverse outline): gearcad.Gear's tip_relief* / root_relief*.
+PROFILE_MODIFICATIONS = (
+    Prop("TipRelief", "Length", GROUP_MODS,
+         "Tip relief C_a: depth at the tip, normal to the flank (mm); 0 = none.", 0.0,
+         "tip_relief"),
+    Prop("TipReliefStart", "Length", GROUP_MODS,
+         "Diameter where the tip relief starts (mm, on the involute); 0 = d + m_n (half "
+         "way up the addendum; |d| - m_n for an internal gear).", 0.0, "tip_relief_start"),
+    Prop("TipReliefShape", "Enum", GROUP_MODS,
+         "Law of the tip relief along the roll length: linear, parabolic or circular arc.",
+         "Linear", "tip_relief_shape", RELIEF_SHAPES),
+    Prop("TipReliefFlank", "Enum", GROUP_MODS,
+         "Flanks with tip relief: both, CCW (the flank facing counter-clockwise, +y side of "
+         "tooth 0) or CW (drive and coast separately).", "Both", "tip_relief_flank",
+         RELIEF_FLANKS),
+    Prop("RootRelief", "Length", GROUP_MODS,
+         "Root relief C_f: depth at the root form circle, normal to the flank (mm); 0 = none.",
+         0.0, "root_relief"),
+    Prop("RootReliefStart", "Length", GROUP_MODS,
+         "Diameter where the root relief starts (mm, on the involute); 0 = d - m_n.",
+         0.0, "root_relief_start"),
+    Prop("RootReliefShape", "Enum", GROUP_MODS,
+         "Law of the root relief: linear, parabolic or circular arc.", "Linear",
+         "root_relief_shape", RELIEF_SHAPES),
+    Prop("RootReliefFlank", "Enum", GROUP_MODS,
+         "Flanks with root relief: both, CCW or CW.", "Both", "root_relief_flank",
+         RELIEF_FLANKS),
+)
+
+#: Lead modifications (along the face width): the teeth are lofted through modified sections.
+LEAD_MODIFICATIONS = (
+    Prop("Crowning", "Length", GROUP_MODS,
+         "Lead crowning C_beta: flank-normal depth at each face end (mm); 0 = none.", 0.0,
+         "crowning"),
+    Prop("CrowningShape", "Enum", GROUP_MODS,
+         "Crowning law along the face width: parabolic or circular arc.", "Parabolic",
+         "crowning_shape", CROWNING_SHAPES),
+    Prop("EndRelief", "Length", GROUP_MODS,
+         "End relief: flank-normal depth at each face end (mm), linear over EndReliefLength; "
+         "0 = none.", 0.0, "end_relief"),
+    Prop("EndReliefLength", "Length", GROUP_MODS,
+         "Length of the end relief from each face end (mm).", 0.0, "end_relief_length"),
+    Prop("HelixCorrection", "Distance", GROUP_MODS,
+         "Helix angle correction f_H: flank-normal offset over the face width (mm, signed: "
+         "> 0 turns the teeth counter-clockwise going +z); 0 = none.", 0.0,
+         "helix_correction"),
+)
+
 PART_FEATURES = (
     Prop("Bore", "Length", GROUP_PART, "Bore diameter (mm); 0 = none.", 0.0, "bore"),
     Prop("Keyway", "Enum", GROUP_PART,

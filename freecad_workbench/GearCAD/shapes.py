@@ -551,6 +551,10 @@ def gear_solid(gear: Any) -> Part.Solid:
     m = spec.normal_module
     lead = math.pi * spec.pitch_diameter / math.tan(spec.beta) if spec.helix_angle else None
     r_min, r_max = outline_radii(gear.outline)
+    if getattr(spec, "has_lead_modification", False):  # crowning, end relief, f_H
+        from GearCAD.lofted import lofted_teeth
+
+        return finish(lofted_teeth(gear), feats, b, m, r_min, r_max, "the gear")
     chamfer = None
     if feats.tooth_chamfer:
         check_features(feats, m, r_min)

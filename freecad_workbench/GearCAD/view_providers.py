@@ -86,3 +86,23 @@ class ViewProviderGearPair(ViewProviderBase):
 
         Gui.ActiveDocument.setEdit(vobj.Object.Name, 0)
         return True
+
+
+class ViewProviderCycloidalGear(ViewProviderBase):
+    ICON = "CycloidalGear"
+
+
+class ViewProviderCycloidalPair(ViewProviderGearPair):
+    """The cycloidal pair shows its wheel and pinion as children; edited in the property
+    view (no task panel: its few values are all properties)."""
+
+    ICON = "CycloidalPair"
+
+    def setEdit(self, vobj: Any, mode: int = 0) -> bool:
+        return False
+
+    def unsetEdit(self, vobj: Any, mode: int = 0) -> bool:
+        return False
+
+    def doubleClicked(self, vobj: Any) -> bool:
+        return False

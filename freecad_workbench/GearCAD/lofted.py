@@ -1,0 +1,102 @@
+"""Teeth of gears with lead modifications (crowning, end relief, helix correction) in FreeCAD.
+
+The tooth varies along the face width, so the flanks are B-spline surfaces through the exact
+modified transverse outlines ``gear.outline_at(z)``. Their poles come from
+:func:`gearcad.lofted_poles.lofted_surfaces` (numpy only, the fit the B-rep backend uses:
+distance from the exact modified flank measured between the fitted heights, <= 1 um); here
+FreeCAD's ``Part.BSplineSurface`` takes them as they are. One surface per pattern segment,
+rotated copies for the other teeth, two plane caps through the surfaces' end curves, sewn
+into one closed shell (consecutive surfaces share their corner columns of poles, so the edges
+meet to rounding). The solid runs z in [0, b]; a helical section turns counter-clockwise going
++z for a right hand (the convention of :mod:`GearCAD.shapes`).
+
+FreeCAD 0.20 and 1.0 both have ``Part.BSplineSurface.buildFromPolesMultsKnots(poles, umults,
+vmults, uknots, vknots, uperiodic, vperiodic, udegree, vdegree)`` and
+``Part.BSplineCurve.buildFromPolesMultsKnots(poles, mults, knots, periodic, degree)``
+(positional arguments, unchanged in 1.0's TopoShape rework).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import FreeCAD as App
+import Part
+
+V = App.Vector
+
+
+def check_lead_modified(gear: Any) -> None:
+    """GearError for what lofted teeth cannot carry: internal gears, herringbone, tooth
+    chamfers (holes, hubs and webs are cut from the lofted body as from any other)."""
+    from gearcad.errors import GearError
+
+    f = gear.features
+    if getattr(gear.spec, "internal", False):
+        raise GearError("lead modifications on internal gears are not supported in solids "
+                        "yet", "internal", True, "an external gear with lead modifications")
+    for key in ("herringbone", "tooth_chamfer"):
+        if getattr(f, key, None):
+            raise GearError(f"{key} with lead modifications is not supported yet", key,
+                            getattr(f, key), "none on a gear with lead modifications")
+
+
+def _knots(vector: Any) -> tuple[list[float], list[int]]:
+    import numpy as np
+
+    k, m = np.unique(vector, return_counts=True)
+    return [float(x) for x in k], [int(x) for x in m]
+
+
+def _points(rows: Any) -> list:
+    return [V(float(p[0]), float(p[1]), float(p[2])) for p in rows]
+
+
+def _rotated(shapes: list, degrees: float) -> list:
+    out = []
+    for s in shapes:
+        c = s.copy()
+        if degrees:
+            c.rotate(V(0, 0, 0), V(0, 0, 1), degrees)
+        out.append(c)
+    return out
+
+
+def lofted_teeth(gear: Any) -> Part.Solid:
+    """The toothed body z in [0, b] of an external gear with lead modifications (mm)."""
+    from gearcad.lofted_poles import U_DEGREE, V_DEGREE, lofted_surfaces
+    from GearCAD.shapes import ShapeError
+
+    check_lead_modified(gear)
+    ls = lofted_surfaces(gear)
+    kv, mv = _knots(ls.v_knots)
+    faces, bottoms, tops = [], [], []
+    for poles, tu in zip(ls.poles, ls.u_knots, strict=True):
+        ku, mu = _knots(tu)
+        surface = Part.BSplineSurface()
+        surface.buildFromPolesMultsKnots([_points(row) for row in poles], mu, mv, ku, kv,
+                                         False, False, U_DEGREE, V_DEGREE)
+        faces.append(surface.toShape())
+        for column, out in ((poles[:, 0], bottoms), (poles[:, -1], tops)):
+            curve = Part.BSplineCurve()
+            curve.buildFromPolesMultsKnots(_points(column), mu, ku, False, U_DEGREE)
+            out.append(curve.toShape())
+    all_faces, all_bottoms, all_tops = [], [], []
+    for k in range(ls.repeats):
+        angle = math.degrees(k * ls.step_angle)
+        all_faces += _rotated(faces, angle)
+        all_bottoms += _rotated(bottoms, angle)
+        all_tops += _rotated(tops, angle)
+    caps = []
+    for edges in (all_bottoms, all_tops):
+        wire = Part.Wire(edges)
+        if not wire.isClosed():
+            raise ShapeError("the lofted end curves do not close")
+        caps.append(Part.Face(wire))
+    sewn = Part.Compound(all_faces + caps)
+    sewn.sewShape()
+    shells = sewn.Shells
+    if len(shells) != 1 or not shells[0].isClosed():
+        raise ShapeError("the lofted flank surfaces did not sew into one closed shell")
+    return Part.Solid(shells[0])
