@@ -51,4 +51,4 @@ def test_rack_mesh(beta, hand):
 
 def test_features_on_rings_are_refused():
     with pytest.raises(GearError, match="internal gear"):
-        proved_mesh(gearcad.Gear(48, 1.5, internal=True, tooth_chamfer=0.2))
+        proved_mesh(gearcad.Gear(48, 1.5, internal=True, bore=10))  # tip edges: allowed

@@ -71,6 +71,28 @@ def removed_per_end(outline, tip, size, kind, internal=False, cells=400):
     return float(np.sum(area_beyond(outline, rho, internal)) * size / cells)
 
 
+def section_points(shape, z, per_edge=41):
+    """Points (N, 2) on the edges of the solid's section by the plane at height z (OCP)."""
+    from OCP.BRepAdaptor import BRepAdaptor_Curve
+    from OCP.BRepAlgoAPI import BRepAlgoAPI_Section
+    from OCP.gp import gp_Dir, gp_Pln, gp_Pnt
+    from OCP.TopAbs import TopAbs_EDGE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    sec = BRepAlgoAPI_Section(shape, gp_Pln(gp_Pnt(0, 0, z), gp_Dir(0, 0, 1)))
+    sec.Build()
+    ex = TopExp_Explorer(sec.Shape(), TopAbs_EDGE)
+    pts = []
+    while ex.More():
+        c = BRepAdaptor_Curve(TopoDS.Edge_s(ex.Current()))
+        for t in np.linspace(c.FirstParameter(), c.LastParameter(), per_edge):
+            p = c.Value(t)
+            pts.append((p.X(), p.Y()))
+        ex.Next()
+    return np.array(pts)
+
+
 class _Disc:
     """A 'gear' of one round tip land: the circle of radius a as one arc segment."""
 
@@ -112,13 +134,6 @@ def test_round_and_chamfer_closed_form_on_a_disc():
     (dict(teeth=15, module=1.0, face_width=6.0, helix_angle=15.0, hand="left"), 0.4),
 ])
 def test_round_solid_volume_and_section(kw, size):
-    from OCP.BRepAdaptor import BRepAdaptor_Curve
-    from OCP.BRepAlgoAPI import BRepAlgoAPI_Section
-    from OCP.gp import gp_Dir, gp_Pln, gp_Pnt
-    from OCP.TopAbs import TopAbs_EDGE
-    from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS
-
     g = gearcad.Gear(**kw, tooth_round=size)
     tip = g.spec.reference_tip_diameter / 2
     b = kw["face_width"]
@@ -127,16 +142,7 @@ def test_round_solid_volume_and_section(kw, size):
     assert solid_volume(shape) == pytest.approx(expected, rel=REL)
     # the section at w = R/2 above the bottom face reaches rho(R/2) and no further
     for z in (size / 2, b - size / 2):
-        sec = BRepAlgoAPI_Section(shape, gp_Pln(gp_Pnt(0, 0, z), gp_Dir(0, 0, 1)))
-        sec.Build()
-        ex = TopExp_Explorer(sec.Shape(), TopAbs_EDGE)
-        r_max = 0.0
-        while ex.More():
-            c = BRepAdaptor_Curve(TopoDS.Edge_s(ex.Current()))
-            for t in np.linspace(c.FirstParameter(), c.LastParameter(), 41):
-                p = c.Value(t)
-                r_max = max(r_max, math.hypot(p.X(), p.Y()))
-            ex.Next()
+        r_max = max(np.hypot(*section_points(shape, z).T))
         limit = float(rho_round(size / 2, tip, size))
         assert limit - 1e-4 < r_max <= limit + 1e-6
 
@@ -204,3 +210,79 @@ def test_cli_tooth_round_to_3mf(tmp_path, capsys):
                 "--tooth-chamfer", "0.3", "-o", str(tmp_path / "bad.3mf")])
     assert bad == 2 and not (tmp_path / "bad.3mf").exists()
     assert "tooth_round" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("kw, size, kind", [
+    (dict(teeth=36, module=1.0, face_width=4.0), 0.3, "round"),
+    (dict(teeth=36, module=1.0, face_width=4.0, helix_angle=15.0), 0.3, "chamfer"),
+])
+def test_internal_gear_tip_edges(kw, size, kind):
+    """Internal gear: the cutter removes the ring's material inside r_a + d(w) (tip at the
+    smallest radius r_a = d_a / 2); volume = (pi R_rim^2 - outline area) b - 2 x removed."""
+    g = gearcad.Gear(**kw, internal=True, **{f"tooth_{kind}": size})
+    tip = g.spec.reference_tip_diameter / 2  # magnitude, the smallest radius of the ring
+    b = kw["face_width"]
+    rim = g.spec.rim_outer_diameter() / 2
+    shape = checked_solid(g)
+    removed = removed_per_end(g.outline, tip, size, kind, internal=True)
+    expected = (math.pi * rim**2 - g.outline.area()) * b - 2 * removed
+    assert solid_volume(shape) == pytest.approx(expected, rel=REL)
+    rho = (rho_round if kind == "round" else rho_chamfer)(size / 2, tip, size, internal=True)
+    r = np.hypot(*section_points(shape, size / 2).T)
+    assert rho - 1e-6 <= r[r < rim - 1e-3].min() < rho + 1e-4
+    from gearcad.mesh import proved_mesh
+
+    pm = proved_mesh(g)
+    assert pm.proof.passed, pm.proof.defects
+    assert abs(pm.proof.volume - expected) <= pm.proof.volume_bound
+
+
+def rack_removed_per_end(outline, tip_height, size, kind, cells=4000):
+    """Removed volume per end of a rack: int over the section of W(h_a - y) dA, W(t) the
+    height over which the cutter reaches depth t (chamfer: c - t; round: R - sqrt(R'^2 -
+    (R - t)^2)), as int W(h_a - y) width(y) dy; width(y) from the crossings of a dense polygon
+    of the exact section with the line at height y."""
+    poly = outline.sample(2e-5)
+    x0, y0 = poly[:, 0], poly[:, 1]
+    x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+    ys = tip_height - (np.arange(cells) + 0.5) / cells * size
+    total = 0.0
+    for y in ys:
+        hit = (y0 - y) * (y1 - y) < 0
+        xs = np.sort(x0[hit] + (y - y0[hit]) * (x1[hit] - x0[hit]) / (y1[hit] - y0[hit]))
+        width = float(np.sum(xs[1::2] - xs[0::2]))
+        t = tip_height - y
+        if kind == "chamfer":
+            w = size - t
+        else:
+            rt = size * (1 + SLACK)
+            w = size - math.sqrt(max(rt * rt - (size - t) ** 2, 0.0))
+        total += max(w, 0.0) * width * size / cells
+    return total
+
+
+@pytest.mark.parametrize("kw, kind", [
+    (dict(helix_angle=0.0), "chamfer"),
+    (dict(helix_angle=20.0), "round"),
+    (dict(helix_angle=20.0, hand="left", herringbone=True, herringbone_gap=2.0), "round"),
+])
+def test_rack_tip_edges(kw, kind):
+    """Rack: a prism along x on the tip plane y = h_a (= 1 m_n for ISO 53) at both end faces;
+    the sections of a helical rack slide along x, which the prism does not see."""
+    size, b = 0.3, 8.0
+    r = gearcad.Rack(teeth=6, module=1.0, face_width=b, **kw, **{f"tooth_{kind}": size})
+    h_a = 1.0  # addendum h_aP* m = 1.0 mm (ISO 53 profile A), no profile shift
+    shape = checked_solid(r)
+    from gearcad.solid.body import gear_body
+
+    body_volume = gear_body(r).expected_volume  # the bar (and groove) without tip edges
+    removed = rack_removed_per_end(r.outline, h_a, size, kind)
+    assert solid_volume(shape) == pytest.approx(body_volume - 2 * removed, rel=REL)
+    pts = section_points(shape, size / 2)
+    d = (h_a - rho_round(size / 2, h_a, size)) if kind == "round" else size / 2
+    assert h_a - d - 1e-4 < pts[:, 1].max() <= h_a - d + 1e-6
+    from gearcad.mesh import proved_mesh
+
+    pm = proved_mesh(r)
+    assert pm.proof.passed, pm.proof.defects
+    assert abs(pm.proof.volume - (body_volume - 2 * removed)) <= pm.proof.volume_bound

@@ -171,8 +171,8 @@ def rack_body(rack) -> Body:
     spec, f = rack.spec, rack.features
     used = [k for k in ("bore", "hex_bore", "hub_diameter", "web_thickness", "set_screw")
             if getattr(f, k) is not None]
-    if used or f.keyway or f.lightening_holes or f.tooth_chamfer:
-        raise GearError("racks take no part features (bore, hub, web, chamfer)",
+    if used or f.keyway or f.lightening_holes:  # tip edges: gearcad.solid.tip_cutters
+        raise GearError("racks take no part features (bore, hub, web)",
                         (used or ["features"])[0], True, "none on a rack")
     b = face_width(spec)
     signed = rack.outline.area()
