@@ -8,7 +8,8 @@
   with the features' own volumes added or removed) within 1e-6 relative.
 
 The volume comes from :func:`gearcad.solid.volume.solid_volume` (exact face-by-face
-integration). A failure raises :class:`GearError` naming the check.
+integration; located copies of a face integrated once, :func:`located_volume`). A failure
+raises :class:`GearError` naming the check.
 """
 
 from __future__ import annotations
@@ -23,12 +24,14 @@ from OCP.TopAbs import (
     TopAbs_WIRE,
 )
 from OCP.TopExp import TopExp_Explorer
+from OCP.TopLoc import TopLoc_Location
 from OCP.TopoDS import TopoDS, TopoDS_Shape
+from OCP.TopTools import TopTools_IndexedMapOfShape
 
 from gearcad.errors import GearError
 from gearcad.solid.volume import solid_volume
 
-__all__ = ["check_solid", "faults", "solid_volume", "VOLUME_TOLERANCE"]
+__all__ = ["check_solid", "faults", "located_volume", "solid_volume", "VOLUME_TOLERANCE"]
 
 VOLUME_TOLERANCE = 1e-6
 
@@ -59,6 +62,45 @@ def faults(shape: TopoDS_Shape) -> list[str]:
     return sorted(found) or ["invalid"]
 
 
+def _rotated_copy(face: TopoDS_Shape) -> bool:
+    """True if the face's location is a rotation about an axis through the origin (no
+    translation, no scaling, no mirror)."""
+    loc = face.Location()
+    if loc.IsIdentity():
+        return False
+    trsf = loc.Transformation()
+    return (trsf.TranslationPart().Modulus() <= 1e-12 and abs(trsf.ScaleFactor() - 1.0) <= 1e-15
+            and not trsf.IsNegative())
+
+
+def located_volume(shape: TopoDS_Shape) -> float:
+    """:func:`solid_volume`, with the faces that are located copies of one face (turned
+    about an axis through the origin, as the pitches of a prism built by
+    :mod:`gearcad.solid.located`) integrated once: (1/3) p . n dA does not change when p and
+    n turn together. Other shapes: :func:`solid_volume` itself."""
+    faces = []
+    ex = TopExp_Explorer(shape, TopAbs_FACE)
+    while ex.More():
+        faces.append(ex.Current())
+        ex.Next()
+    if not any(_rotated_copy(f) for f in faces):
+        return solid_volume(shape)
+    bases = TopTools_IndexedMapOfShape()
+    values: dict[tuple[int, int], float] = {}
+    total = 0.0
+    for face in faces:
+        if face.Location().IsIdentity() or _rotated_copy(face):
+            base = face.Located(TopLoc_Location())
+        else:
+            total += solid_volume(face)
+            continue
+        key = (bases.Add(base), int(face.Orientation()))
+        if key not in values:
+            values[key] = solid_volume(base)
+        total += values[key]
+    return total
+
+
 def check_solid(shape: TopoDS_Shape, expected_volume: float | None,
                 what: str = "gear solid") -> float:
     """Run the checks; return the measured volume (mm^3). Raises :class:`GearError`."""
@@ -77,7 +119,7 @@ def check_solid(shape: TopoDS_Shape, expected_volume: float | None,
     if shell_status != BRepCheck_NoError:
         raise GearError(f"{what}: check closed failed ({str(shell_status).split('.')[-1]})",
                         "check:closed", str(shell_status), "a closed shell")
-    volume = solid_volume(shape)
+    volume = located_volume(shape)
     if expected_volume is not None:
         rel = abs(volume / expected_volume - 1.0)
         if not rel <= VOLUME_TOLERANCE:
