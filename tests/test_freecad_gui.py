@@ -37,7 +37,8 @@ def gui(tmp_path_factory) -> dict:
     keep = os.environ.get("GEARCAD_SCREENSHOT_DIR")
     if keep:
         os.makedirs(keep, exist_ok=True)
-        for p in (shot, shot.with_name(shot.stem + "-view.png")):
+        for p in (shot, shot.with_name(shot.stem + "-view.png"),
+                  shot.with_name(shot.stem + "-cycloidal.png")):
             if p.exists():
                 shutil.copy(p, keep)
     return data
@@ -60,13 +61,14 @@ def test_workbench_activates_from_the_mod_folder(gui):
 
 def test_commands_menu_and_toolbar(gui):
     assert all(gui["commands"].values()), gui["commands"]
-    assert gui["toolbar"] is not None and len(gui["toolbar"]) == 4
+    assert gui["toolbar"] is not None and len(gui["toolbar"]) == 6
     assert gui["toolbar_visible"]
     assert "&GearCAD" in gui["menu"]
 
 
 @pytest.mark.parametrize("command", ["GearCAD_Gear", "GearCAD_InternalGear", "GearCAD_Rack",
-                                     "GearCAD_GearPair"])
+                                     "GearCAD_GearPair", "GearCAD_CycloidalGear",
+                                     "GearCAD_CycloidalPair"])
 def test_each_command_creates_its_feature(gui, command):
     entry = gui["created"][command]
     assert entry.get("state") == ["Up-to-date"], entry
@@ -76,6 +78,8 @@ def test_each_command_creates_its_feature(gui, command):
         assert entry["task_panel"]
         assert "transverse contact ratio 1.635" in entry["checks_text"]  # z 20/40, m 2
         assert "all checks passed" in entry["checks_text"]
+    if command == "GearCAD_CycloidalPair":
+        assert len(entry["new"]) == 3  # the pair, its wheel and its pinion
     assert all(s == ["Up-to-date"] for s in gui["states"].values()), gui["states"]
 
 
@@ -84,6 +88,7 @@ def test_screenshot_saved(gui):
     assert gui["shot"] and shot.exists()
     assert shot.stat().st_size > 50_000  # a real window picture, not an empty grab
     assert gui["dialog_closed"]
+    assert gui["cycloidal_shot"]
 
 
 def test_reopened_in_the_gui(gui):
@@ -91,7 +96,11 @@ def test_reopened_in_the_gui(gui):
     ro = gui["reopened"]
     expected = {"Gear": "ViewProviderGear", "InternalGear": "ViewProviderInternalGear",
                 "Rack": "ViewProviderRack", "GearPair": "ViewProviderGearPair",
-                "GearPairGear1": "ViewProviderGear", "GearPairGear2": "ViewProviderGear"}
+                "GearPairGear1": "ViewProviderGear", "GearPairGear2": "ViewProviderGear",
+                "CycloidalGear": "ViewProviderCycloidalGear",
+                "CycloidalPair": "ViewProviderCycloidalPair",
+                "CycloidalPairWheel": "ViewProviderCycloidalGear",
+                "CycloidalPairPinion": "ViewProviderCycloidalGear"}
     for name, vp in expected.items():
         assert ro[name]["view_provider"] == vp, (name, ro[name])
         assert os.path.isfile(ro[name]["icon"])

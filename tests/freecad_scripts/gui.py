@@ -15,9 +15,12 @@ import FreeCAD as App
 import FreeCADGui as Gui
 from PySide import QtCore, QtGui
 
-COMMANDS = ["GearCAD_Gear", "GearCAD_InternalGear", "GearCAD_Rack", "GearCAD_GearPair"]
+COMMANDS = ["GearCAD_Gear", "GearCAD_InternalGear", "GearCAD_Rack", "GearCAD_GearPair",
+            "GearCAD_CycloidalGear", "GearCAD_CycloidalPair"]
 TYPES = {"GearCAD_Gear": "GearCAD::Gear", "GearCAD_InternalGear": "GearCAD::InternalGear",
-         "GearCAD_Rack": "GearCAD::Rack", "GearCAD_GearPair": "GearCAD::GearPair"}
+         "GearCAD_Rack": "GearCAD::Rack", "GearCAD_GearPair": "GearCAD::GearPair",
+         "GearCAD_CycloidalGear": "GearCAD::CycloidalGear",
+         "GearCAD_CycloidalPair": "GearCAD::CycloidalPair"}
 
 
 def settle(n: int = 30) -> None:
@@ -81,15 +84,18 @@ def run() -> dict:
     ring.Placement.Base = App.Vector(-20, -95, 0)
     rack.Placement.Base = App.Vector(-175, -45, 0)
     pair.Placement.Base = App.Vector(-20, 70, 0)
+    doc.getObject("CycloidalGear").Placement.Base = App.Vector(110, -20, 0)
+    doc.getObject("CycloidalPair").Placement.Base = App.Vector(85, -95, 0)
     doc.recompute()
     for o in doc.Objects:
         vo = o.ViewObject
-        if getattr(o.Proxy, "Type", "") == "GearCAD::GearPair":
+        if getattr(o.Proxy, "Type", "") in ("GearCAD::GearPair", "GearCAD::CycloidalPair"):
             vo.LineColor = (0.8, 0.1, 0.1)
             vo.LineWidth = 3.0
     colours = {"Gear": (0.45, 0.62, 0.85), "InternalGear": (0.85, 0.62, 0.3),
                "Rack": (0.75, 0.75, 0.75), "GearPairGear1": (0.45, 0.62, 0.85),
-               "GearPairGear2": (0.55, 0.75, 0.45)}
+               "GearPairGear2": (0.55, 0.75, 0.45), "CycloidalGear": (0.85, 0.7, 0.3),
+               "CycloidalPairWheel": (0.85, 0.7, 0.3), "CycloidalPairPinion": (0.5, 0.6, 0.8)}
     for name, colour in colours.items():
         o = doc.getObject(name)
         if o is not None:
@@ -107,6 +113,17 @@ def run() -> dict:
     ok = QtGui.QGuiApplication.primaryScreen().grabWindow(mw.winId()).save(shot)
     view.saveImage(shot.replace(".png", "-view.png"), 1200, 900, "White")
     out["shot"] = bool(ok)
+    # the cycloidal pair alone, from above (wheel and pinion in mesh)
+    shown = {"CycloidalPair", "CycloidalPairWheel", "CycloidalPairPinion"}
+    for o in doc.Objects:
+        o.ViewObject.Visibility = o.Name in shown
+    view.viewTop()
+    Gui.SendMsgToActiveView("ViewFit")
+    settle()
+    view.saveImage(shot.replace(".png", "-cycloidal.png"), 1200, 900, "White")
+    for o in doc.Objects:
+        o.ViewObject.Visibility = True
+    out["cycloidal_shot"] = os.path.isfile(shot.replace(".png", "-cycloidal.png"))
     if Gui.Control.activeDialog():
         Gui.Control.activeDialog()  # the pair panel: accept it (writes, recomputes)
         Gui.ActiveDocument.resetEdit()
