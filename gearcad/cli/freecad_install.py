@@ -2,8 +2,10 @@
 
 It creates ``<Mod>/GearCAD/`` with the workbench (``Init.py``, ``InitGui.py``, ``package.xml``,
 the ``GearCAD`` package) and ``engine/gearcad`` (the numpy-only engine, found by the
-workbench's ``GearCAD/_engine.py``): symbolic links to this checkout by default, so an update
-of the checkout updates FreeCAD, or copies with ``--copy`` (and where links are not allowed).
+workbench's ``GearCAD/_engine.py``): symbolic links to this checkout or installed package by
+default, so an update updates FreeCAD, or copies with ``--copy`` (and where links are not
+allowed). The workbench comes from the installed package (a wheel ships it as
+``gearcad/freecad_workbench``, see setup.py) or, in a checkout, from ``./freecad_workbench``.
 The ``Mod`` folder is the one FreeCAD itself reports (``FreeCAD.getUserAppDataDir()``: since
 0.20 ``~/.local/share/FreeCAD/Mod`` on Linux, before it ``~/.FreeCAD/Mod``), asked from
 ``freecadcmd``; without FreeCAD the platform's usual folder. ``--uninstall`` removes what an
@@ -121,21 +123,33 @@ def mod_dir_from(info: dict[str, str] | None) -> Path:
 
 
 # --- sources ------------------------------------------------------------------------------------
+#: where the workbench is: inside the installed package (a wheel ships ``freecad_workbench/``
+#: as ``gearcad/freecad_workbench``, see setup.py), or next to ``gearcad/`` in a checkout
+#: (also an editable install)
+WORKBENCH_PLACES = ("{engine}/freecad_workbench", "{engine}/../freecad_workbench")
+
+
 def sources() -> tuple[Path, Path]:
     """(workbench folder, gearcad package folder) of this installation."""
     import gearcad
 
     engine = Path(gearcad.__file__).resolve().parent
-    workbench = engine.parent / "freecad_workbench"
-    if not (workbench / "InitGui.py").is_file():
-        raise OSError(f"the FreeCAD workbench is not next to gearcad ({workbench} missing): it "
-                      "ships with the gearcad source; install from a checkout "
-                      "(pip install -e .) and run this command again")
-    return workbench, engine
+    places = [Path(p.format(engine=engine)).resolve() for p in WORKBENCH_PLACES]
+    for workbench in places:
+        if (workbench / "InitGui.py").is_file() and (workbench / "GearCAD").is_dir():
+            return workbench, engine
+    raise OSError("the FreeCAD workbench is missing from this gearcad installation (looked in "
+                  + ", ".join(str(p) for p in places) + "); reinstall gearcad (pip install "
+                  "gearcad, or pip install -e . in a checkout) and run this command again")
 
 
-def _ignore(_dir: str, names: list[str]) -> list[str]:
-    return [n for n in names if n == "__pycache__" or n.endswith((".pyc", ".pyo"))]
+def _ignore(directory: str, names: list[str]) -> list[str]:
+    """Skip byte code, and the workbench an installed gearcad package carries (the engine
+    copy does not need a second one)."""
+    skip = [n for n in names if n == "__pycache__" or n.endswith((".pyc", ".pyo"))]
+    if (Path(directory) / "freecad_workbench" / "InitGui.py").is_file():
+        skip.append("freecad_workbench")
+    return skip
 
 
 def _place(src: Path, dst: Path, copy: bool) -> str:
