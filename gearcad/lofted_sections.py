@@ -110,3 +110,41 @@ def teeth_volume(gear) -> float:
     """Integral (mm^3) of the modified tooth-boundary areas over the toothed heights."""
     blocks = lead_blocks(gear)
     return blocks.count * expected_volume(blocks.spec, blocks.height)
+
+
+def tip_edge_faces(gear, bottom_chamfer: float = 0.0) -> list[tuple[object, float, bool]]:
+    """(TipEdge, end face z mm, material above) of the tip edge chamfer or round on both end
+    faces, with the printing preset's ``bottom_chamfer`` (mm) replacing the bottom face's
+    treatment when there is none, it is a round or a smaller chamfer: the rule of
+    :func:`gearcad.mesh.parts.tip_edge_cuts`."""
+    from gearcad.tip_edges import TipEdge, tip_edge
+
+    edge = tip_edge(gear.features)
+    b = lead_blocks(gear).face_width
+    faces = [] if edge is None else [(edge, 0.0, True), (edge, b, False)]
+    if bottom_chamfer and (edge is None or edge.kind == "round" or bottom_chamfer > edge.size):
+        faces = [f for f in faces if not f[2]] + [(TipEdge("chamfer", float(bottom_chamfer)),
+                                                   0.0, True)]
+    return faces
+
+
+def tip_edge_volume(gear, edge, bottom: bool) -> float:
+    """Volume (mm^3) a tip edge chamfer or round (:class:`gearcad.tip_edges.TipEdge`) removes
+    at the bottom (or top) face of the lead-modified teeth: the integral over the cutter's
+    height w of the area of the section AT THAT HEIGHT beyond the cutter's radius
+    (:mod:`gearcad.tip_edges`'s quadrature nodes d_i, at w = w(d_i))."""
+    from gearcad.tip_edges import area_beyond_radius, tip_extreme
+
+    internal = bool(getattr(gear.spec, "internal", False))
+    b = lead_blocks(gear).face_width
+    tip = tip_extreme(gear.outline, internal)  # the lead modification turns flanks only
+    d, weights = edge.quadrature()
+    r = edge.size
+    w = r - d if edge.kind == "chamfer" else r - np.sqrt(np.clip(r * r - (r - d) ** 2, 0.0,
+                                                                 None))  # w(d) = d^-1
+    total = 0.0
+    for di, wi, hi in zip(d, weights, w, strict=True):
+        ol = outline_at_height(gear, hi - b / 2 if bottom else b / 2 - hi)
+        rho = tip + di if internal else tip - di
+        total += wi * float(area_beyond_radius(ol, [rho], internal)[0])
+    return total

@@ -195,23 +195,36 @@ def test_feature_gear_flanks_match_the_modified_section(built):
     assert (got[B / 2][0] - got[0.0][0]) * k == pytest.approx(C_BETA, abs=1 * UM)
 
 
-def test_tooth_chamfer_against_the_unmodified_chamfered_solid():
+RING = dict(internal=True, rim_diameter=78.0, tip_diameter=59.5, helix_angle=15.0)
+
+
+@pytest.mark.parametrize("teeth,edge,extra", [(11, "tooth_chamfer", {}),
+                                              (11, "tooth_round", {}),
+                                              (30, "tooth_chamfer", RING)])
+def test_tip_edge_against_the_unmodified_solid(teeth, edge, extra):
     size = 0.5
-    g = _gear(teeth=11, tooth_chamfer=size)
-    plain = gearcad.Gear(teeth=11, module=M, face_width=B, helix_angle=12.0, tooth_chamfer=size)
+    kw = dict(teeth=teeth, module=M, face_width=B, helix_angle=12.0, **{edge: size})
+    kw.update(extra)
+    g = gearcad.Gear(crowning=C_BETA, **kw)
+    plain = gearcad.Gear(**kw)
     volume = check_solid(checked_solid(g), None)
     reference = check_solid(checked_solid(plain), None)  # the stack + boolean path
-    teeth_change = _teeth_volume(g) - abs(g.outline.area()) * B
-    # the chamfered strips of the crowned flanks (2 z flanks x 2 faces, at most size x size
-    # in the (r, z) plane) are at most C_beta deeper at the face ends
-    bound = 2 * 2 * 11 * C_BETA * size * size
+    hole_or_teeth = _teeth_volume(g) - abs(g.outline.area()) * B
+    teeth_change = -hole_or_teeth if extra else hole_or_teeth  # a ring loses the hole's gain
+    # the cut strips of the crowned flanks (2 z flanks x 2 faces, within size x size in the
+    # (r, z) plane) are at most C_beta deeper at the face ends
+    bound = 2 * 2 * teeth * C_BETA * size * size
     assert abs((volume - reference) - teeth_change) <= bound
     assert abs(teeth_change) > 10 * bound  # the comparison is sharper than the crowning
     from gearcad.mesh import proved_mesh
 
-    pm = proved_mesh(g, 0.005, bottom_chamfer=0.8)
+    pm = proved_mesh(g, 0.005)
     assert pm.proof.passed, pm.proof.defects
-    assert "chamfer 0.8 bottom" in pm.design.features
+    assert abs(pm.proof.volume - volume) <= pm.proof.volume_bound
+    printed = proved_mesh(g, 0.005, bottom_chamfer=0.8)  # replaces the bottom face's edge
+    assert printed.proof.passed, printed.proof.defects
+    assert "chamfer 0.8 bottom" in printed.design.features
+    assert printed.proof.volume < pm.proof.volume
 
 
 def test_printing_bottom_chamfer_on_a_crowned_gear():

@@ -37,10 +37,11 @@ import numpy as np
 from gearcad.errors import GearError, require, require_finite
 from gearcad.lofted_sections import (
     lead_blocks,
-    outline_at_height,
     section_at,
     smooth_zones,
     teeth_volume,
+    tip_edge_faces,
+    tip_edge_volume,
 )
 from gearcad.mesh import parts
 from gearcad.mesh.build import (
@@ -58,14 +59,9 @@ _MAX_LEVELS = 4000
 
 def _supported(gear) -> None:
     f = gear.features
-    if getattr(f, "tooth_round", None):
-        raise GearError("a tooth round with lead modifications is not meshed yet",
-                        "tooth_round", f.tooth_round, "0 with lead modifications (use "
-                        "tooth_chamfer)")
     if getattr(gear.spec, "internal", False):
         used = [k for k in ("bore", "hex_bore", "d_flat", "hub_diameter", "web_thickness",
-                            "set_screw", "keyway", "lightening_holes", "tooth_chamfer")
-                if getattr(f, k, None)]
+                            "set_screw", "keyway", "lightening_holes") if getattr(f, k, None)]
         if used:
             raise GearError(f"internal gear meshes have no {', '.join(used)}", used[0],
                             getattr(f, used[0]), "none on an internal gear")
@@ -229,11 +225,17 @@ def build_lofted_mesh(gear, tolerance: float, bottom_chamfer: float = 0.0,
         built.append(f"herringbone gap {blocks.gap:g}")
     if internal:
         rim_r = float(spec.rim_outer_diameter()) / 2.0
+        edge_cutters, edge_volume, edge_names = _tip_edge_cuts(gear, tol, bottom_chamfer)
+        if edge_cutters:
+            body = body - m3d.Manifold.batch_boolean(edge_cutters, m3d.OpType.Add)
+            body = body.set_tolerance(CLEANUP_TOLERANCE)
+            flank += CLEANUP_TOLERANCE
+            built += edge_names
         design = MeshDesign(name="internal-" + part_name(gear)[len("gear-"):] + "-lead-modified",
                             tolerance=tol, flank_error=flank, chord_tolerance=chord,
                             twist_divisions=divisions,
-                            volume=math.pi * rim_r**2 * b - teeth + (gap_core or 0.0),
-                            volume_slack=0.0, genus=1,
+                            volume=math.pi * rim_r**2 * b - teeth + (gap_core or 0.0)
+                            - edge_volume, volume_slack=1e-4 * edge_volume, genus=1,
                             features=("internal", *built))
         return body, design
     body, volume, slack, genus, more = _with_features(gear, body, tol, bottom_chamfer)
@@ -254,7 +256,6 @@ def _with_features(gear, body: m3d.Manifold, tol: float, bottom_chamfer: float):
     spec, feats = gear.spec, gear.features
     b = float(spec.face_width)
     m_n = spec.normal_module
-    tip_r = spec.reference_tip_diameter / 2.0
     root_r = spec.reference_root_diameter / 2.0
     volume, slack, genus, built = 0.0, 0.0, 0, []
     hole = parts.hole_region(feats, tol)
@@ -313,42 +314,29 @@ def _with_features(gear, body: m3d.Manifold, tol: float, bottom_chamfer: float):
             volume -= parts.set_screw_volume(hole, hub_r, rs)
             genus += 1
         built.append(f"set screw {feats.set_screw:g} x{len(sides)}")
-    chamfers = []
-    if feats.tooth_chamfer:
-        chamfers += [(feats.tooth_chamfer, 0.0, True), (feats.tooth_chamfer, b, False)]
-    if bottom_chamfer:
-        require(require_finite("bottom_chamfer", bottom_chamfer) > 0, "bottom_chamfer",
-                bottom_chamfer, "must be >= 0 mm")
-        if not feats.tooth_chamfer or bottom_chamfer > feats.tooth_chamfer:
-            chamfers = [c for c in chamfers if not c[2]] + [(bottom_chamfer, 0.0, True)]
-    for size, zf, down in chamfers:
-        require(size < tip_r - root_r, "tooth_chamfer", size,
-                f"must be < the tooth depth {tip_r - root_r:.4g} mm")
-        cutters.append(parts.chamfer_cutter(tip_r, size, zf, down, tol))
-        v = _chamfer_volume(gear, tip_r, size, down, tol / 20.0)
-        volume -= v
-        slack += 0.01 * v
-        built.append(f"chamfer {size:g} {'bottom' if down else 'top'}")
+    edge_cutters, edge_volume, edge_names = _tip_edge_cuts(gear, tol, bottom_chamfer)
+    cutters += edge_cutters
+    volume -= edge_volume
+    slack += 1e-4 * edge_volume
+    built += edge_names
     if cutters:
         body = body - m3d.Manifold.batch_boolean(cutters, m3d.OpType.Add)
     return body, volume, slack, genus, built
 
 
-def _chamfer_volume(gear, tip_radius: float, size: float, bottom: bool,
-                    tolerance: float) -> float:
-    """Volume (mm^3) a 45 degree tip chamfer of ``size`` removes from the bottom (or top)
-    face of the modified teeth: the integral over the chamfer height of the area of the
-    section at that height outside the cone's radius (6-point Gauss)."""
-    b = float(gear.spec.face_width)
-    x, w = np.polynomial.legendre.leggauss(6)
-    heights = 0.5 * size * (x + 1.0)
-    areas = []
-    for hz in heights:
-        ol = outline_at_height(gear, hz - b / 2 if bottom else b / 2 - hz)
-        cs = m3d.CrossSection([ol.sample(tolerance)])
-        disk = m3d.CrossSection([parts.circle(tip_radius - size + hz, tolerance)])
-        areas.append((cs - disk).area())
-    return float(0.5 * size * np.dot(w, areas))
+def _tip_edge_cuts(gear, tol: float, bottom_chamfer: float = 0.0):
+    """(cutters, removed volume mm^3, names) of the tip edge chamfer or round and the printing
+    bottom chamfer: the unmodified mesh's cutters (:func:`gearcad.mesh.parts.tip_edge_cuts`),
+    the volume integrated on the modified sections
+    (:func:`gearcad.lofted_sections.tip_edge_volume`)."""
+    if bottom_chamfer:
+        require(require_finite("bottom_chamfer", bottom_chamfer) > 0, "bottom_chamfer",
+                bottom_chamfer, "must be >= 0 mm")
+    cutters, _, names = parts.tip_edge_cuts(gear, float(gear.spec.face_width), tol,
+                                            bottom_chamfer)
+    volume = sum(tip_edge_volume(gear, e, up) for e, _, up in tip_edge_faces(gear,
+                                                                             bottom_chamfer))
+    return cutters, volume, names
 
 
 def lofted_prism(sections: list[np.ndarray], levels: np.ndarray,

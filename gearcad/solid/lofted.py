@@ -48,10 +48,11 @@ from gearcad.lofted_sections import (
     LeadBlocks,
     expected_volume,
     lead_blocks,
-    outline_at_height,
     section_at,
     smooth_zones,
     teeth_volume,
+    tip_edge_faces,
+    tip_edge_volume,
 )
 from gearcad.solid.body import (
     GROOVE_DEPTH,
@@ -560,56 +561,14 @@ def _with_features(gear, solid, blocks: LeadBlocks, teeth: float):
 def _tip_edges(gear, solid, b: float):
     """The chamfer or round on the tip edges at both end faces, cut by the unmodified solid's
     cutters (:func:`gearcad.solid.tip_cutters.cut_tip_edges`), and the volume it removes
-    from the modified teeth (mm^3): the integral over the cutter's height w of the area of
-    the section at that height beyond the cutter's radius (:mod:`gearcad.tip_edges`'s
-    quadrature, each node's section ``outline_at`` at its own height)."""
-    try:
-        from gearcad.solid.tip_cutters import cut_tip_edges
-        from gearcad.tip_edges import area_beyond_radius, tip_edge, tip_extreme
-    except ImportError:  # before the tip-edge modules: the chamfer of gearcad.solid.cuts
-        return _chamfer_before_tip_edges(gear, solid, b)
+    from the modified teeth (mm^3, :func:`gearcad.lofted_sections.tip_edge_volume`)."""
+    from gearcad.solid.tip_cutters import cut_tip_edges
 
-    edge = tip_edge(gear.features)
-    if edge is None:
+    faces = tip_edge_faces(gear)
+    if not faces:
         return solid, 0.0
     solid, _ = cut_tip_edges(solid, gear, b)  # its volume is the unmodified outline's
-    internal = bool(getattr(gear.spec, "internal", False))
-    tip = tip_extreme(gear.outline, internal)
-    d, weights = edge.quadrature()
-    r = edge.size
-    heights = r - d if edge.kind == "chamfer" else r - np.sqrt(np.clip(
-        r * r - (r - d) ** 2, 0.0, None))  # w(d), the inverse of d(w)
-    removed = 0.0
-    for di, wi, hi in zip(d, weights, heights, strict=True):
-        rho = tip + di if internal else tip - di
-        for z_engine in (hi - b / 2, b / 2 - hi):
-            ol = outline_at_height(gear, z_engine)
-            removed += wi * float(area_beyond_radius(ol, [rho], internal)[0])
-    return solid, removed
-
-
-def _chamfer_before_tip_edges(gear, solid, b: float):
-    """The 45 degree tip chamfer with the cutter of the older gearcad.solid.cuts (until
-    gearcad.tip_edges lands; remove then)."""
-    size = float(gear.features.tooth_chamfer or 0.0)
-    if not size:
-        return solid, 0.0
-    from gearcad.solid.cuts import _chamfer_tool, _cut
-    from gearcad.solid.features import area_outside
-
-    tip = float(np.max(np.hypot(*gear.outline.sample(0.0005).T)))
-    for z_face, up in ((0.0, True), (b, False)):
-        solid = _cut(solid, _chamfer_tool(tip, size, z_face, up), "tooth_chamfer")
-    x, w = np.polynomial.legendre.leggauss(8)
-    edges = np.linspace(0.0, size, 7)
-    removed = 0.0
-    for z0, z1 in zip(edges, edges[1:], strict=False):
-        for xi, wi in zip(x, w, strict=True):
-            h = z0 + (xi + 1) * (z1 - z0) / 2
-            for z_engine in (h - b / 2, b / 2 - h):
-                removed += wi * (z1 - z0) / 2 * area_outside(outline_at_height(gear, z_engine),
-                                                             tip - size + h)
-    return solid, removed
+    return solid, sum(tip_edge_volume(gear, e, up) for e, _, up in faces)
 
 
 def section_edges(solid, z: float):
