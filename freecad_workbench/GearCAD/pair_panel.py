@@ -43,7 +43,8 @@ class PairTaskPanel:
         self.form.setWindowTitle("Gear pair")
         self.form.setWindowIcon(QtGui.QIcon(icon_path("GearPair")))
         layout = QtGui.QFormLayout(self.form)
-        layout.setFieldGrowthPolicy(QtGui.QFormLayout.AllNonFixedFieldsGrow)
+        # scoped enum names: PySide2 (0.20) and PySide6 (1.0 Qt6 builds) both have them
+        layout.setFieldGrowthPolicy(QtGui.QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
         self.widgets: dict[str, Any] = {}
         values = pair_values(obj)
         for name, label, kind, lo, hi, step in FIELDS:
@@ -75,9 +76,10 @@ class PairTaskPanel:
         self.checks = QtGui.QLabel()
         self.checks.setObjectName("Checks")
         self.checks.setWordWrap(True)
-        self.checks.setTextFormat(QtCore.Qt.RichText)
+        self.checks.setTextFormat(QtCore.Qt.TextFormat.RichText)
         self.checks.setMinimumWidth(120)
-        self.checks.setSizePolicy(QtGui.QSizePolicy.Ignored, QtGui.QSizePolicy.Preferred)
+        self.checks.setSizePolicy(QtGui.QSizePolicy.Policy.Ignored,
+                                  QtGui.QSizePolicy.Policy.Preferred)
         layout.addRow(self.checks)
         self.timer = QtCore.QTimer()
         self.timer.setSingleShot(True)
@@ -122,7 +124,11 @@ class PairTaskPanel:
 
     # --- task dialog ----------------------------------------------------------------------------
     def getStandardButtons(self) -> int:
-        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+        # FreeCAD 0.20 (and 1.0's TaskDialogPython) read a Python int; PySide6's flags are
+        # enum.Flag (int() may refuse them: take .value), PySide2's are int-like
+        buttons = QtGui.QDialogButtonBox.StandardButton.Ok \
+            | QtGui.QDialogButtonBox.StandardButton.Cancel
+        return int(getattr(buttons, "value", buttons))
 
     def accept(self) -> bool:
         doc = self.obj.Document
