@@ -53,7 +53,7 @@ def expected_volume(gear, b: float) -> float:
         w = np.ones(n + 1)
         w[1:-1:2], w[2:-1:2] = 4.0, 2.0
         total += float(w @ a) * (z1 - z0) / (3 * n)
-    return total
+    return float(total)
 
 
 @dataclass(frozen=True)
@@ -91,10 +91,12 @@ def lead_blocks(gear) -> LeadBlocks:
     return LeadBlocks(dataclasses.replace(spec, face_width=half), half, True, gap, b)
 
 
-def outline_at_height(gear, z: float):
+def outline_at_height(gear, z: float, blocks: LeadBlocks | None = None):
     """The exact modified transverse outline of ``gear`` at engine height ``z`` (mm, 0 at
-    mid-face), untwisted, herringbone halves included (None in a herringbone's gap)."""
-    blocks = lead_blocks(gear)
+    mid-face), untwisted, herringbone halves included (None in a herringbone's gap);
+    ``blocks``: :func:`lead_blocks` of the gear, if known (its half spec's outlines are then
+    generated once)."""
+    blocks = lead_blocks(gear) if blocks is None else blocks
     zs = z + blocks.face_width / 2
     h = blocks.height
     if not blocks.herringbone:
@@ -136,7 +138,8 @@ def tip_edge_volume(gear, edge, bottom: bool) -> float:
     from gearcad.tip_edges import area_beyond_radius, tip_extreme
 
     internal = bool(getattr(gear.spec, "internal", False))
-    b = lead_blocks(gear).face_width
+    blocks = lead_blocks(gear)
+    b = blocks.face_width
     tip = tip_extreme(gear.outline, internal)  # the lead modification turns flanks only
     d, weights = edge.quadrature()
     r = edge.size
@@ -144,7 +147,7 @@ def tip_edge_volume(gear, edge, bottom: bool) -> float:
                                                                  None))  # w(d) = d^-1
     total = 0.0
     for di, wi, hi in zip(d, weights, w, strict=True):
-        ol = outline_at_height(gear, hi - b / 2 if bottom else b / 2 - hi)
+        ol = outline_at_height(gear, hi - b / 2 if bottom else b / 2 - hi, blocks)
         rho = tip + di if internal else tip - di
         total += wi * float(area_beyond_radius(ol, [rho], internal)[0])
-    return total
+    return float(total)
