@@ -272,3 +272,16 @@ def test_internal_herringbone_crowned(gap):
     pm = proved_mesh(g, 0.005)
     assert pm.proof.passed, pm.proof.defects
     assert abs(pm.proof.volume - volume) <= pm.proof.volume_bound
+
+
+def test_internal_herringbone_gap_end_relief_mesh():
+    # regression (random sweep): the ring with a gap was a union of two rings and a groove
+    # ring touching along the rim, which left degenerate triangles
+    from gearcad.mesh import proved_mesh
+
+    g = gearcad.Gear(teeth=36, module=2.5, helix_angle=15.0, hand="left", face_width=18.0,
+                     internal=True, end_relief=0.006, end_relief_length=2.0, herringbone=True,
+                     herringbone_gap=3.0, rim_thickness=6.0)
+    pm = proved_mesh(g, 0.005)
+    assert pm.proof.passed, pm.proof.defects
+    assert pm.proof.genus == 1

@@ -197,20 +197,25 @@ def build_lofted_mesh(gear, tolerance: float, bottom_chamfer: float = 0.0,
         body = lofted_prism(sections + sections[-2::-1],
                             np.concatenate([levels, b - levels[-2::-1]]), fixed)
         built.append("herringbone")
-    elif internal:  # the groove: a ring rim .. groove circle joining the two halves
-        lower = lofted_prism(sections, levels, fixed)
-        upper = lofted_prism(sections[::-1], b - levels[::-1], fixed)
+    elif internal:  # the rim cylinder minus the two tooth cores and the groove between them
         rim_r = float(spec.rim_outer_diameter()) / 2.0
         groove_r = spec.reference_root_diameter / 2.0 + HERRINGBONE_CORE_DEPTH * spec.normal_module
         require(rim_r - groove_r >= spec.normal_module - 1e-9, "herringbone_gap", blocks.gap,
                 f"the groove (diameter {2 * groove_r:.6g} mm) leaves {rim_r - groove_r:.4g} mm "
                 f"of rim, less than 1 m_n; use rim_diameter >= "
                 f"{2 * (groove_r + spec.normal_module):.6g} mm")
-        overlap = min(0.5 * h, spec.normal_module)
-        ring = prism([fixed[0], parts.circle(groove_r, tol)[::-1]], h - overlap,
-                     b - h + overlap)
-        body = m3d.Manifold.batch_boolean([lower, upper, ring], m3d.OpType.Add)
-        body = body.set_tolerance(CLEANUP_TOLERANCE)
+        # the cores (material inside the tooth boundary) run on straight past the face (out
+        # of the part) and past the half's inner end (into the groove, whose circle lies
+        # outside the root), so no cutter faces touch
+        over = min(0.5 * blocks.gap, spec.normal_module)
+        cores = [s[::-1] for s in sections]
+        ext = np.concatenate([[-over], levels, [h + over]])
+        ext_sections = [cores[0], *cores, cores[-1]]
+        lower = lofted_prism(ext_sections, ext)
+        upper = lofted_prism(ext_sections[::-1], b - ext[::-1])
+        groove = prism([parts.circle(groove_r, tol)], h, b - h)
+        cutters = m3d.Manifold.batch_boolean([lower, upper, groove], m3d.OpType.Add)
+        body = (prism(fixed, 0.0, b) - cutters).set_tolerance(CLEANUP_TOLERANCE)
         flank += CLEANUP_TOLERANCE
         gap_core = -math.pi * groove_r**2 * blocks.gap
         built.append(f"herringbone gap {blocks.gap:g}")
