@@ -286,3 +286,36 @@ def test_rack_tip_edges(kw, kind):
     pm = proved_mesh(r)
     assert pm.proof.passed, pm.proof.defects
     assert abs(pm.proof.volume - (body_volume - 2 * removed)) <= pm.proof.volume_bound
+
+
+FREECAD_CASES = {  # name: (maker, keywords), kept few: one freecadcmd run for all
+    "round_spur": ("make_gear", dict(teeth=14, module=1.0, face_width=5.0, tooth_round=0.3)),
+    "round_helical": ("make_gear", dict(teeth=15, module=1.0, face_width=6.0,
+                                        helix_angle=15.0, hand="left", tooth_round=0.4)),
+    "chamfer_helical_bore": ("make_gear", dict(teeth=16, module=1.0, face_width=6.0,
+                                               helix_angle=20.0, tooth_chamfer=0.3, bore=5.0)),
+    "chamfer_internal": ("make_internal_gear", dict(teeth=36, module=1.0, face_width=4.0,
+                                                    tooth_chamfer=0.3)),
+    "round_rack": ("make_rack", dict(teeth=6, module=1.0, face_width=8.0, helix_angle=20.0,
+                                     tooth_round=0.3)),
+}
+
+
+@pytest.mark.timeout(900)
+def test_freecad_tip_edges_match_the_brep(tmp_path):
+    """The workbench's solids (FreeCAD 0.20's own OCC, built one tooth at a time for external
+    gears) are valid single solids with the gearcad B-rep's volume within 1e-4 relative."""
+    from tests.freecad_scripts import require_program, run_freecadcmd
+
+    require_program("freecadcmd")
+    cases = [{"name": n, "maker": m, "kwargs": kw, "features": True}
+             for n, (m, kw) in FREECAD_CASES.items()]
+    made = run_freecadcmd("features.py", tmp_path, {"cases": cases})["cases"]
+    for name, (maker, kw) in FREECAD_CASES.items():
+        facts = made[name]
+        assert "error" not in facts, facts["error"]
+        assert facts["valid"] and facts["solids"] == 1 and facts["closed"], (name, facts)
+        part = (gearcad.Rack(**kw) if maker == "make_rack"
+                else gearcad.Gear(internal=maker == "make_internal_gear", **kw))
+        brep = solid_volume(checked_solid(part))
+        assert facts["volume"] == pytest.approx(brep, rel=1e-4), name

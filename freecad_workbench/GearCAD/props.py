@@ -160,6 +160,9 @@ MODIFICATIONS = (
     Prop("ToothChamfer", "Length", GROUP_MODS,
          "45 degree chamfer of the tooth tips at both end faces (mm); 0 = none.", 0.0,
          "tooth_chamfer"),
+    Prop("ToothRound", "Length", GROUP_MODS,
+         "Round of this radius on the tip edges at both end faces (mm), tangent to the tip "
+         "cylinder and the end face; 0 = none (not with ToothChamfer).", 0.0, "tooth_round"),
 )
 
 RELIEF_SHAPES = ("Linear", "Parabolic", "Arc")
@@ -269,7 +272,7 @@ INTERNAL_SHAPER = tuple(
         "Tool", "Enum", GROUP_TOOL, "Internal gears are cut by a shaper cutter.",
         "Shaper cutter", "tool", ("Shaper cutter",))
     for p in SHAPER)
-INTERNAL_MODIFICATIONS = tuple(p for p in MODIFICATIONS if p.name != "ToothChamfer")
+INTERNAL_MODIFICATIONS = MODIFICATIONS  # tip edge chamfer/round too (opening inwards)
 
 # --- rack -------------------------------------------------------------------------------------
 RACK = (
@@ -289,7 +292,8 @@ RACK = (
 RACK_TOOL = tuple(p for p in TOOL if p.name in ("ToothSystem", "PressureAngle", "ToolAddendum",
                                                 "ToolDedendum", "ToolTipRadius"))
 RACK_MODIFICATIONS = tuple(p for p in MODIFICATIONS
-                           if p.name in ("TipShortening", "ThicknessAllowance"))
+                           if p.name in ("TipShortening", "ThicknessAllowance", "ToothChamfer",
+                                         "ToothRound"))
 
 #: Read-only values: (gear-data key, property, kind, tool tip). Diameters of internal gears
 #: are shown as magnitudes (gearcad reports them negative, ISO 21771).

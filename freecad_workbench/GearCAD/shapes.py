@@ -220,17 +220,18 @@ def toothed_body(wire: Part.Wire, face_width: float, helix_angle: float, lead: f
     """The toothed prism z in [0, b]: extrusion (spur), helical sweep, or herringbone;
     ``helix_radius``: radius of the helix that turns the section (the pitch radius);
     ``rim_diameter``: an internal gear's ring around the tooth boundary ``wire``;
-    ``chamfer``: (outline, tip radius, size) for a tip chamfer at both end faces."""
+    ``chamfer``: (outline, tip radius, size[, root radius]) for a tip chamfer at both end
+    faces (size in mm, or a ``gearcad.tip_edges.TipEdge``: chamfer or round)."""
     b = face_width
     helical_teeth = bool(helix_angle) and lead is not None
     left = hand == "left"
 
     def block(height: float) -> Part.Solid:
         if chamfer is not None:
-            outline, tip_radius, size = chamfer
+            outline, tip_radius, size, *root = chamfer
             ends = (0.0,) if herringbone and helical_teeth else (0.0, height)
             return chamfered_teeth(outline, height, lead if helical_teeth else None, left,
-                                   helix_radius, tip_radius, size, ends)
+                                   helix_radius, tip_radius, size, ends, *root)
         if rim_diameter is not None:
             return ring_body(wire, rim_diameter, height, lead if helical_teeth else None,
                              left, helix_radius)
@@ -311,10 +312,12 @@ def _on_axis(face: Part.Face) -> bool:
 
 
 def chamfered_teeth(outline: Any, height: float, lead: float | None, left_hand: bool,
-                    helix_radius: float, tip_radius: float, chamfer: float,
-                    ends: tuple[float, ...]) -> Part.Solid:
-    """The toothed prism z in [0, height] with a 45 degree tip chamfer at the end faces
-    ``ends`` (z values), built one tooth at a time: the sector of tooth 0 is swept, chamfered
+                    helix_radius: float, tip_radius: float, chamfer: Any,
+                    ends: tuple[float, ...], root_radius: float = 0.0) -> Part.Solid:
+    """The toothed prism z in [0, height] with a 45 degree tip chamfer (``chamfer`` in mm) or
+    a tip edge chamfer/round (``chamfer`` a ``gearcad.tip_edges.TipEdge``; ``root_radius``
+    keeps its cutter clear of the root) at the end faces ``ends`` (z values), built one tooth
+    at a time: the sector of tooth 0 is swept, chamfered
     by a small boolean and turned z - 1 times; the copies are sewn together without their
     sector sides. One boolean against the whole gear costs seconds (the cone meets every
     flank); against one sector a fraction of that."""
@@ -327,7 +330,12 @@ def chamfered_teeth(outline: Any, height: float, lead: float | None, left_hand: 
     sector = _single_solid(sector, "the tooth sector")
     tools = []
     for z_face in ends:
-        ring = tip_chamfer_tools(2 * tip_radius, chamfer, 0.0, height)
+        if isinstance(chamfer, (int, float)):
+            ring = tip_chamfer_tools(2 * tip_radius, chamfer, 0.0, height)
+        else:  # a gearcad.tip_edges.TipEdge: chamfer or round
+            ring = tip_edge_tools(chamfer, tip_radius, 0.0, height,
+                                  margin=min(1.0, 0.5 * (tip_radius - chamfer.size
+                                                         - root_radius)))
         tools.append(ring[0] if z_face == 0.0 else ring[1])
     sector = _single_solid(sector.cut(tools), "the chamfered tooth")
     keep = [f for f in sector.Faces if not (not _is_plane_at_end(f, height) and _on_axis(f))]
@@ -354,6 +362,65 @@ def _revolved(points_rz: list[tuple[float, float]]) -> Part.Shape:
     """The solid of revolution about z of a closed polygon given as (radius, z) points."""
     pts = [V(r, 0, z) for r, z in points_rz]
     return Part.Face(Part.makePolygon([*pts, pts[0]])).revolve(V(0, 0, 0), V(0, 0, 1), 360)
+
+
+def _edge_face(edge: Any, margin: float, to3d: Any) -> Part.Face:
+    """The planar section of a tip edge cutter (``gearcad.tip_edges.TipEdge.profile``, an
+    exact arc for a round); ``to3d(q, w)`` -> FreeCAD Vector."""
+    items = edge.profile(margin)
+    start = items[0][1]
+    prev, edges = start, []
+    closing = [] if items[-1][1] == start else [("line", start)]
+    for item in [*items[1:], *closing]:
+        if item[0] == "line":
+            edges.append(Part.LineSegment(to3d(*prev), to3d(*item[1])).toShape())
+        else:
+            edges.append(Part.Arc(to3d(*prev), to3d(*item[2]), to3d(*item[1])).toShape())
+        prev = item[1]
+    return Part.Face(Part.Wire(edges))
+
+
+def tip_edge_tools(edge: Any, tip_radius: float, z0: float, z1: float,
+                   internal: bool = False, margin: float = 1.0,
+                   seams: tuple[float, float] = (180.0, 180.0)) -> list[Part.Shape]:
+    """Two rings (bottom face z0, top face z1) whose removal chamfers or rounds the tip
+    edges as ``edge`` (a ``gearcad.tip_edges.TipEdge``) says; ``internal``: the tip is the
+    smallest radius and the cutter opens inwards (the B-rep backend's cutters,
+    gearcad/solid/tip_cutters.py). ``seams``: angles (degrees) of the rings' seams, which
+    must not cross material: FreeCAD 0.20's boolean left a round's torus out when its seam
+    ran through the tooth (the default suits the sector of tooth 0)."""
+    sigma = -1.0 if internal else 1.0
+    out = []
+    for z_face, s, seam in ((z0, 1.0, seams[0]), (z1, -1.0, seams[1])):
+        face = _edge_face(edge, margin, lambda q, w, zf=z_face, s=s:
+                          V(tip_radius + sigma * q, 0, zf + s * w))
+        ring = face.revolve(V(0, 0, 0), V(0, 0, 1), 360)
+        ring.rotate(V(0, 0, 0), V(0, 0, 1), seam)
+        out.append(ring)
+    return out
+
+
+def rack_tip_edge_tools(edge: Any, tip_height: float, z0: float, z1: float, x0: float,
+                        x1: float, margin: float = 1.0) -> list[Part.Shape]:
+    """Two prisms along x (``x0`` .. ``x1``) that chamfer or round a rack's tip edges (tip
+    plane y = ``tip_height``) on the faces z0 (bottom) and z1 (top)."""
+    out = []
+    for z_face, s in ((z0, 1.0), (z1, -1.0)):
+        face = _edge_face(edge, margin, lambda q, w, zf=z_face, s=s:
+                          V(x0, tip_height + q, zf + s * w))
+        out.append(face.extrude(V(x1 - x0, 0, 0)))
+    return out
+
+
+def _tip_edge(features: Any, tooth_depth: float, face_width: float) -> Any:
+    """The features' tip edge chamfer or round (``gearcad.tip_edges.TipEdge``) checked
+    against the tooth depth and face width (GearError), or None."""
+    from gearcad.tip_edges import check_size, tip_edge
+
+    edge = tip_edge(features)
+    if edge is not None:
+        check_size(edge, tooth_depth, face_width)
+    return edge
 
 
 def tip_chamfer_tools(tip_diameter: float, chamfer: float, z0: float, z1: float
@@ -444,8 +511,6 @@ def feature_tools(features: Any, face_width: float, module: float, root_radius: 
 
     ``root_radius`` and ``tip_radius``: the smallest and largest radius of the outline.
     """
-    from gearcad.errors import require
-
     f = features
     b = face_width
     check_features(f, module, root_radius)
@@ -496,9 +561,8 @@ def feature_tools(features: Any, face_width: float, module: float, root_radius: 
             zc = b + f.hub_length / 2 if side == "top" else -f.hub_length / 2
             cut.append(Part.makeCylinder(f.set_screw / 2, f.hub_diameter / 2 + 1,
                                          V(0, 0, zc), V(1, 0, 0)))
-    if f.tooth_chamfer:  # made with the teeth (chamfered_teeth), checked here
-        require(f.tooth_chamfer < tip_radius - root_radius, "tooth_chamfer", f.tooth_chamfer,
-                f"must be < the tooth depth {tip_radius - root_radius:.4g} mm")
+    # a tip edge chamfer or round is made with the teeth (chamfered_teeth), checked here
+    _tip_edge(f, tip_radius - root_radius, face_width)
     return add, cut
 
 
@@ -552,14 +616,14 @@ def gear_solid(gear: Any) -> Part.Solid:
     lead = math.pi * spec.pitch_diameter / math.tan(spec.beta) if spec.helix_angle else None
     r_min, r_max = outline_radii(gear.outline)
     if getattr(spec, "has_lead_modification", False):  # crowning, end relief, f_H
-        from GearCAD.lofted import lofted_teeth
+        from GearCAD.lofted import lofted_body
 
-        return finish(lofted_teeth(gear), feats, b, m, r_min, r_max, "the gear")
+        return finish(lofted_body(gear), feats, b, m, r_min, r_max, "the gear")
     chamfer = None
-    if feats.tooth_chamfer:
+    edge = _tip_edge(feats, r_max - r_min, b)
+    if edge is not None:
         check_features(feats, m, r_min)
-        require_chamfer(feats.tooth_chamfer, r_min, r_max)
-        chamfer = (gear.outline, r_max, feats.tooth_chamfer)
+        chamfer = (gear.outline, r_max, edge, r_min)
         wire = None  # the teeth are built from one tooth's sector
     else:
         wire = outline_wire(gear.outline)
@@ -606,12 +670,49 @@ def herringbone_ring(lower: Part.Solid, face_width: float, gap: float, groove_di
     return _sewn_solid(faces + mirrored.Faces + walls, "the internal herringbone")
 
 
+def cut_tip_edges(body: Part.Shape, part: Any) -> Part.Shape:
+    """``body`` of an internal gear or a rack with its tip edge chamfer or round cut (the
+    external gear's is built with its teeth, :func:`chamfered_teeth`)."""
+    spec = part.spec
+    b = spec.face_width
+    if hasattr(spec, "rack_length"):
+        depth = float(part.data["tip_height"] - part.data["root_height"])
+        edge = _tip_edge(part.features, depth, b)
+        if edge is None:
+            return body
+        p = part.outline.sample(0.0005)
+        slide = abs(math.tan(spec.beta)) * b
+        tools = rack_tip_edge_tools(edge, float(p[:, 1].max()), 0.0, b,
+                                    float(p[:, 0].min()) - slide - 1.0,
+                                    float(p[:, 0].max()) + slide + 1.0,
+                                    min(1.0, 0.5 * (depth - edge.size)))
+    else:
+        r_min, r_max = outline_radii(part.outline)  # the tip: the ring's smallest radius
+        edge = _tip_edge(part.features, r_max - r_min, b)
+        if edge is None:
+            return body
+        # seams in the middle of a tooth space (tooth 0 on +x at z = 0, turned by the helix)
+        z = part.outline.repeats
+        turn = 0.0
+        if spec.helix_angle and not part.features.herringbone:
+            lead = math.pi * spec.pitch_diameter / math.tan(spec.beta)
+            turn = 360.0 * b / lead * (1 if spec.hand == "right" else -1)
+        tools = tip_edge_tools(edge, r_min, 0.0, b, internal=True,
+                               margin=min(1.0, 0.5 * (r_max - r_min - edge.size)),
+                               seams=(180.0 / z, 180.0 / z + turn))
+    return body.cut(tools).removeSplitter()
+
+
 def internal_gear_solid(gear: Any) -> Part.Solid:
     """The ring of an internal ``gearcad.Gear`` (mm): material between the tooth boundary and
     the rim circle (``spec.rim_outer_diameter()``), z in [0, face width]; a herringbone gap is
     a groove cut outwards into the rim, GROOVE_DEPTH m_n outside the reference root circle."""
     spec = gear.spec
     feats = gear.features
+    if getattr(spec, "has_lead_modification", False):  # crowning, end relief, f_H
+        from GearCAD.lofted import lofted_body
+
+        return check_solid(lofted_body(gear), "the internal gear")
     lead = math.pi * spec.pitch_diameter / math.tan(spec.beta) if spec.helix_angle else None
     rim = spec.rim_outer_diameter()
     gap = float(feats.herringbone_gap or 0.0) if feats.herringbone else 0.0
@@ -628,7 +729,7 @@ def internal_gear_solid(gear: Any) -> Part.Solid:
         body = toothed_body(outline_wire(gear.outline), spec.face_width, spec.helix_angle,
                             lead, spec.hand, feats.herringbone, 0.0, None,
                             spec.pitch_diameter / 2, rim_diameter=rim)
-    return check_solid(body, "the internal gear")
+    return check_solid(cut_tip_edges(body, gear), "the internal gear")
 
 
 def rack_solid(rack: Any) -> Part.Solid:
@@ -650,7 +751,7 @@ def rack_solid(rack: Any) -> Part.Solid:
     slide = math.tan(spec.beta) * (-1 if spec.hand == "right" else 1)
     face = Part.Face(outline_wire(rack.outline))
     if not feats.herringbone:
-        return check_solid(face.extrude(V(slide * b, 0, b)), "the rack")
+        return check_solid(cut_tip_edges(face.extrude(V(slide * b, 0, b)), rack), "the rack")
     if not spec.helix_angle:
         raise GearError("herringbone needs a helix angle > 0", "herringbone", True,
                         "helix_angle > 0")
@@ -661,7 +762,8 @@ def rack_solid(rack: Any) -> Part.Solid:
     half = (b - gap) / 2
     lower = _single_solid(face.extrude(V(slide * half, 0, half)), "the rack's lower half")
     if not gap:
-        return check_solid(herringbone_body(lower, b), "the herringbone rack")
+        return check_solid(cut_tip_edges(herringbone_body(lower, b), rack),
+                           "the herringbone rack")
     end = rack.outline.closing[0]  # (x0, root line) -> (x0, back)
     (x0, y_root), (_, y_back) = end.points([0.0, 1.0])
     x1 = x0 + float(rack.outline.info["length"])
@@ -675,4 +777,4 @@ def rack_solid(rack: Any) -> Part.Solid:
     bar = Part.Face(Part.makePolygon([*corners, corners[0]])).extrude(V(0, 0, gap))
     upper = lower.mirror(V(0, 0, b / 2), V(0, 0, 1))
     body = lower.multiFuse([bar, upper]).removeSplitter()
-    return check_solid(body, "the herringbone rack")
+    return check_solid(cut_tip_edges(body, rack), "the herringbone rack")

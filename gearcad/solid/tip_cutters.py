@@ -57,14 +57,17 @@ def _profile_face(edge: TipEdge, margin: float, to3d) -> TopoDS_Shape:
 
 
 def tip_edge_cutter(edge: TipEdge, tip: float, z_face: float, upward: bool,
-                    internal: bool = False, margin: float = 1.0) -> TopoDS_Shape:
+                    internal: bool = False, margin: float = 1.0, seam: float = 0.0
+                    ) -> TopoDS_Shape:
     """The ring (solid of revolution about z) that chamfers or rounds the tip edge of the end
     face at ``z_face`` (mm); ``upward``: the material lies above that face; ``tip``: the tip
-    radius r_a (the smallest radius of an internal gear, whose cutter opens inwards)."""
+    radius r_a (the smallest radius of an internal gear, whose cutter opens inwards);
+    ``seam``: the angle (rad) of the revolved faces' seam (best in a tooth space)."""
     s = 1.0 if upward else -1.0
     sigma = -1.0 if internal else 1.0
-    face = _profile_face(edge, margin,
-                         lambda q, w: gp_Pnt(tip + sigma * q, 0.0, z_face + s * w))
+    c, sn = math.cos(seam), math.sin(seam)
+    face = _profile_face(edge, margin, lambda q, w: gp_Pnt(
+        (tip + sigma * q) * c, (tip + sigma * q) * sn, z_face + s * w))
     return BRepPrimAPI_MakeRevol(face, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)),
                                  2 * math.pi).Shape()
 
@@ -124,7 +127,9 @@ def cut_tip_edges(shape: TopoDS_Shape, gear, face_width: float,
         slide = abs(math.tan(spec.beta)) * face_width
         x0, x1 = float(np.min(x)) - slide - 1.0, float(np.max(x)) + slide + 1.0
         tools = [rack_tip_edge_cutter(edge, tip, z, up, x0, x1, margin) for z, up in faces]
-    else:
+    else:  # seams at angle 0 (moved into a tooth space, the cut came out right but the
+        # volume check's closed-form cylinder rule mis-integrated a tip land whose pcurves
+        # then straddle the cylinder's u seam; FreeCAD 0.20 needs them moved, see shapes.py)
         tools = [tip_edge_cutter(edge, tip, z, up, internal, margin) for z, up in faces]
     shape = _cut_all(shape, tools, edge.parameter)
     return shape, len(faces) * removed_volume(edge, outline, tip, internal, rack)
