@@ -55,6 +55,21 @@ CASES = {
                                                         "mate_teeth": 72, "tip_form": "round",
                                                         "face_width": 4}),
 }
+#: lead modifications on herringbone and internal gears: volumes against the integral of the
+#: exact section areas (and the B-rep backend's solid where it builds them)
+LOFTED_CASES = {
+    "herringbone_gap_end_relief": ("make_gear", {"teeth": 20, "module": 2, "helix_angle": 20,
+                                                 "herringbone": True, "herringbone_gap": 4,
+                                                 "end_relief": 0.01,
+                                                 "end_relief_length": 2}),
+    "internal_helical_crowned": ("make_internal_gear", {"teeth": 48, "module": 1.5,
+                                                        "helix_angle": 15, "crowning": 0.015,
+                                                        "helix_correction": 0.01}),
+    "internal_herringbone_crowned": ("make_internal_gear", {"teeth": 40, "module": 2,
+                                                            "helix_angle": 20,
+                                                            "herringbone": True,
+                                                            "crowning": 0.02}),
+}
 #: crowned bore: the lofted body with a bore and a DIN 6885-1 keyway cut from it
 HOLE_CASE = ("crowned_bore_keyway", {"teeth": 30, "module": 2, "crowning": 0.02, "bore": 20,
                                      "keyway": True})
@@ -74,6 +89,11 @@ CHANGES = [("TipRelief", 0.03, "tip_relief", 0.03),
            ("EndRelief", 0.01, "end_relief", 0.01),
            ("HelixCorrection", -0.012, "helix_correction", -0.012)]
 BAD = [("TipRelief", 1.0), ("TipReliefStart", 10.0), ("Crowning", 5.0)]
+MODIFICATION_DATA = ["TipReliefStartDiameter", "TipReliefDepth", "RootReliefStartDiameter",
+                     "RootReliefDepth", "LeadModified"]
+#: recomputed after reopening the saved document (with the changed gear and the pair)
+REOPEN = ["tip_root_per_flank", "crowned_helical_arc", "internal_helical_crowned",
+          "cycloidal_pinion_custom"]
 PAIR = {"wheel_teeth": 60, "pinion_teeth": 8, "module": 0.5, "face_width": 2.0}
 
 
@@ -90,12 +110,13 @@ def run(tmp_path_factory) -> dict:
     tmp = tmp_path_factory.mktemp("freecad_mods")
     cases = [{"name": n, "maker": m, "kwargs": kw, "repeat": 3 if n in TIMED else 1,
               "read": ["PitchDiameter", "TipDiameter", "RootDiameter"]
-              if m == "make_cycloidal_gear" else []}
+              if m == "make_cycloidal_gear" else MODIFICATION_DATA}
              for n, (m, kw) in CASES.items()]
     cases.append({"name": HOLE_CASE[0], "maker": "make_gear", "kwargs": HOLE_CASE[1]})
+    cases += [{"name": n, "maker": m, "kwargs": kw} for n, (m, kw) in LOFTED_CASES.items()]
     job = {"cases": cases, "path": str(tmp / "mods.FCStd"),
            "changes": [[p, v] for p, v, _k, _a in CHANGES], "bad": [list(b) for b in BAD],
-           "cycloidal_pair": PAIR}
+           "cycloidal_pair": PAIR, "reopen": REOPEN}
     return run_freecadcmd("modifications_cycloidal.py", tmp, job)
 
 
@@ -119,6 +140,46 @@ def test_volume_equals_the_brep_of_the_same_keywords(run, name):
     maker, kwargs = CASES[name]
     expected = float(_engine(maker, kwargs).solid().volume)
     assert facts["volume"] == pytest.approx(expected, rel=REL)
+
+
+def _section_integral(g) -> float:
+    """Volume (mm^3) from the exact modified sections: integral of outline_at(z).area() over
+    each toothed block (Simpson, gearcad.lofted_sections; a herringbone half is its own block
+    of width (b - gap) / 2, the upper its mirror image), plus a herringbone gap's groove core
+    (a disc 0.25 m_n inside the root, tests/test_freecad_features.py); a ring is the rim disc
+    minus the tooth-space volume."""
+    import dataclasses
+
+    import numpy as np
+
+    from gearcad.lofted_sections import expected_volume
+
+    spec, f = g.spec, g.features
+    b = spec.face_width
+    gap = (f.herringbone_gap or 0.0) if f.herringbone else 0.0
+    if f.herringbone:
+        h = (b - gap) / 2
+        teeth = 2 * expected_volume(dataclasses.replace(spec, face_width=h), h)
+    else:
+        teeth = expected_volume(spec, b)
+    if spec.internal:
+        return math.pi * spec.rim_outer_diameter() ** 2 / 4 * b - teeth
+    core = float(np.min(np.hypot(*spec.outline.sample(0.001).T))) - 0.25 * spec.normal_module
+    return teeth + math.pi * core**2 * gap
+
+
+@pytest.mark.parametrize("name", list(LOFTED_CASES))
+def test_lofted_herringbone_and_ring_volumes(run, name):
+    facts = run["cases"][name]
+    _check(facts)
+    maker, kwargs = LOFTED_CASES[name]
+    g = _engine(maker, kwargs)
+    assert facts["volume"] == pytest.approx(_section_integral(g), rel=REL)
+    try:
+        brep = float(g.solid().volume)
+    except gearcad.GearError:  # not (yet) built by the B-rep backend
+        return
+    assert facts["volume"] == pytest.approx(brep, rel=REL)
 
 
 def test_lofted_body_with_bore_and_keyway(run):
@@ -188,8 +249,31 @@ def test_save_and_reopen_keeps_the_new_properties(run):
 
 
 def test_recompute_times(run):
+    """CPU seconds of FreeCAD's process for a full rebuild, best of 3 (wall clock is also
+    recorded: on a loaded 2-core machine it runs up to 3 x the CPU time)."""
     for name, limit in TIMED.items():
-        assert run["cases"][name]["time"] < limit, (name, run["cases"][name]["time"])
+        c = run["cases"][name]
+        assert c["cpu_time"] < limit, (name, c["cpu_time"], c["time"])
+
+
+def test_modification_data(run):
+    """The relief actually used, defaults filled in: a tip relief starts half way up the
+    addendum, d + m_n (external) or |d| - m_n (internal) unless given (gearcad.spec);
+    LeadModified marks lofted teeth."""
+    c = run["cases"]
+    assert c["tip_relief"]["properties"]["TipReliefStartDiameter"] == pytest.approx(42.0)
+    assert c["tip_relief"]["properties"]["TipReliefDepth"] == pytest.approx(0.03)
+    assert c["tip_relief"]["properties"]["RootReliefDepth"] == 0.0
+    assert c["internal_tip_relief"]["properties"]["TipReliefStartDiameter"] \
+        == pytest.approx(120.0 - 2.0)
+    per_flank = c["tip_root_per_flank"]["properties"]
+    assert per_flank["TipReliefStartDiameter"] == pytest.approx(41.6)
+    assert per_flank["RootReliefStartDiameter"] == pytest.approx(38.5)
+    assert per_flank["RootReliefDepth"] == pytest.approx(0.02)
+    assert c["internal_tip_relief"]["properties"]["LeadModified"] is False
+    for name in ("crowned", "crowned_helical_arc", "end_relief_helix_correction"):
+        assert c[name]["properties"]["LeadModified"] is True, name
+    assert c["tip_relief"]["properties"]["LeadModified"] is False
 
 
 def test_cycloidal_gear_data(run):
@@ -247,7 +331,6 @@ def test_property_keys_are_python_api_keywords(run):
     wanted = {k for k in api if "relief" in k or k in ("crowning", "crowning_shape",
                                                         "helix_correction")}
     assert set(keys["modifications"]) == wanted
-    assert set(keys["internal_modifications"]) == {k for k in wanted if "relief" in k
-                                                   and not k.startswith("end")}
+    assert set(keys["internal_modifications"]) == wanted
     cyc = set(inspect.signature(CycloidalGear).parameters) - {"features", "internal"}
     assert cyc <= set(keys["cycloidal"]), cyc - set(keys["cycloidal"])

@@ -12,6 +12,7 @@ from typing import Any
 
 from GearCAD import props
 from GearCAD.base import FeatureProxy
+from GearCAD.modification_data import MODIFICATION_DATA, flat_modification_data
 
 MM_PER_INCH = 25.4
 
@@ -40,9 +41,8 @@ TOOL_KEYWORDS = {"pressure_angle": "PressureAngle", "tool_addendum": "ToolAddend
 
 EXTERNAL_PROPS = props.GEAR + props.TOOL + props.SHAPER + props.MODIFICATIONS \
     + props.PROFILE_MODIFICATIONS + props.LEAD_MODIFICATIONS + props.PART_FEATURES
-# lead modifications of rings: the engine has outline_at(z), no solid backend builds them yet
 INTERNAL_PROPS = props.INTERNAL_GEAR + props.INTERNAL_TOOL + props.INTERNAL_SHAPER \
-    + props.INTERNAL_MODIFICATIONS + props.PROFILE_MODIFICATIONS
+    + props.INTERNAL_MODIFICATIONS + props.PROFILE_MODIFICATIONS + props.LEAD_MODIFICATIONS
 
 
 # --- tool ---------------------------------------------------------------------------------------
@@ -276,7 +276,10 @@ class GearFeature(PartProxy):
 
     TYPE = "GearCAD::Gear"
     PROPS = EXTERNAL_PROPS
-    DATA = props.GEAR_DATA
+    DATA = props.GEAR_DATA + MODIFICATION_DATA
+
+    def set_data(self, obj: Any, data: dict) -> None:
+        props.set_data(obj, self.DATA, flat_modification_data(data))
 
     def engine_part(self, kwargs: dict) -> Any:
         import gearcad
@@ -294,7 +297,10 @@ class InternalGearFeature(PartProxy):
 
     TYPE = "GearCAD::InternalGear"
     PROPS = INTERNAL_PROPS
-    DATA = props.GEAR_DATA
+    DATA = props.GEAR_DATA + MODIFICATION_DATA
+
+    def set_data(self, obj: Any, data: dict) -> None:
+        props.set_data(obj, self.DATA, flat_modification_data(data))
 
     def engine_part(self, kwargs: dict) -> Any:
         import gearcad

@@ -28,18 +28,19 @@ V = App.Vector
 
 
 def check_lead_modified(gear: Any) -> None:
-    """GearError for what lofted teeth cannot carry: internal gears, herringbone, tooth
-    chamfers (holes, hubs and webs are cut from the lofted body as from any other)."""
+    """GearError for what lofted teeth cannot carry: tooth chamfers and rounds, and a
+    herringbone gap on an internal gear (holes, hubs and webs are cut from the lofted body as
+    from any other)."""
     from gearcad.errors import GearError
 
     f = gear.features
-    if getattr(gear.spec, "internal", False):
-        raise GearError("lead modifications on internal gears are not supported in solids "
-                        "yet", "internal", True, "an external gear with lead modifications")
-    for key in ("herringbone", "tooth_chamfer"):
+    for key in ("tooth_chamfer", "tooth_round"):
         if getattr(f, key, None):
             raise GearError(f"{key} with lead modifications is not supported yet", key,
                             getattr(f, key), "none on a gear with lead modifications")
+    if getattr(gear.spec, "internal", False) and f.herringbone and f.herringbone_gap:
+        raise GearError("a herringbone gap on an internal gear is not supported",
+                        "herringbone_gap", f.herringbone_gap, "0 for internal gears")
 
 
 def _knots(vector: Any) -> tuple[list[float], list[int]]:
@@ -63,13 +64,14 @@ def _rotated(shapes: list, degrees: float) -> list:
     return out
 
 
-def lofted_teeth(gear: Any) -> Part.Solid:
-    """The toothed body z in [0, b] of an external gear with lead modifications (mm)."""
+def lofted_teeth(spec: Any) -> Part.Solid:
+    """The solid z in [0, b] bounded by the lofted tooth outline of a lead-modified gear
+    ``spec`` (a GearSpec; b its face width), mm: an external gear's toothed body, an internal
+    gear's tooth space core."""
     from gearcad.lofted_poles import U_DEGREE, V_DEGREE, lofted_surfaces
     from GearCAD.shapes import ShapeError
 
-    check_lead_modified(gear)
-    ls = lofted_surfaces(gear)
+    ls = lofted_surfaces(spec)
     kv, mv = _knots(ls.v_knots)
     faces, bottoms, tops = [], [], []
     for poles, tu in zip(ls.poles, ls.u_knots, strict=True):
@@ -100,3 +102,47 @@ def lofted_teeth(gear: Any) -> Part.Solid:
     if len(shells) != 1 or not shells[0].isClosed():
         raise ShapeError("the lofted flank surfaces did not sew into one closed shell")
     return Part.Solid(shells[0])
+
+
+def lofted_body(gear: Any) -> Part.Solid:
+    """The toothed body z in [0, b] of a gear with lead modifications (mm), external or
+    internal (the ring out to ``spec.rim_outer_diameter()``), herringbone included.
+
+    A herringbone's halves are each modified over their own width (both ends of a half are
+    tooth ends): the lower half is lofted from the spec with ``face_width`` = (b - gap) / 2
+    (validated again: an end relief longer than half of it is refused), the upper half is its
+    mirror image in the mid plane, as the unmodified herringbone (and the B-rep backend,
+    gearcad/lofted_sections.py) does.
+    """
+    import dataclasses
+
+    from GearCAD import shapes
+
+    check_lead_modified(gear)
+    spec, f = gear.spec, gear.features
+    b = spec.face_width
+    gap = float(f.herringbone_gap or 0.0) if f.herringbone else 0.0
+    height = (b - gap) / 2 if f.herringbone else b
+    block_spec = dataclasses.replace(spec, face_width=height) if f.herringbone else spec
+    block = lofted_teeth(block_spec)
+    if spec.internal:
+        block = ring_around(block, spec.rim_outer_diameter(), height)
+    if not f.herringbone:
+        return block
+    r_min = shapes.outline_radii(spec.outline)[0]
+    groove = 2 * (r_min - shapes.GROOVE_DEPTH * spec.normal_module)
+    return shapes.herringbone_body(block, b, gap, groove)
+
+
+def ring_around(core: Part.Solid, rim_diameter: float, height: float) -> Part.Solid:
+    """An internal gear's ring z in [0, height]: the material between the lofted tooth
+    boundary (the lateral faces of ``core``) and the rim cylinder, end faces made by
+    ``Part::FaceMakerBullseye`` (0.20 and 1.0), sewn (as :func:`GearCAD.shapes.ring_body`)."""
+    from GearCAD import shapes
+
+    bottom, top, lateral = shapes._caps(core, 0.0, height)
+    rim = Part.makeCylinder(rim_diameter / 2, height)
+    side = shapes._caps(rim, 0.0, height)[2]
+    ends = [Part.makeFace([shapes.circle_wire(rim_diameter, z), cap[0].OuterWire],
+                          "Part::FaceMakerBullseye") for z, cap in ((0.0, bottom), (height, top))]
+    return shapes._sewn_solid([*lateral, *side, *ends], "the lead-modified ring")

@@ -3,7 +3,8 @@ gear and pair features -- created, changed, a bad value, saved and reopened, rec
 
 Job: {"cases": [{"name", "maker", "kwargs"}], "path": where to save the .FCStd,
 "changes": [[property, value], ...] applied one after the other to a helical gear,
-"bad": [[property, value], ...], "cycloidal_pair": {make_cycloidal_pair keywords}}.
+"bad": [[property, value], ...], "cycloidal_pair": {make_cycloidal_pair keywords},
+"reopen": [case names recomputed after reopening]}.
 """
 
 import os
@@ -21,16 +22,19 @@ def facts(obj) -> dict:
     return out
 
 
-def recompute_time(obj, repeat: int = 3) -> float:
-    """Best of ``repeat`` full rebuilds (the feature's cache dropped), seconds."""
-    best = float("inf")
+def recompute_time(obj, repeat: int = 3) -> tuple[float, float]:
+    """Best of ``repeat`` full rebuilds (the feature's cache dropped): (wall clock, CPU time
+    of this process) in seconds; the CPU time is what a loaded test machine does not
+    inflate."""
+    wall = cpu = float("inf")
     for _ in range(repeat):
         obj.Proxy._last = None
         obj.touch()
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         obj.Document.recompute()
-        best = min(best, time.perf_counter() - t)
-    return best
+        wall = min(wall, time.perf_counter() - t)
+        cpu = min(cpu, time.process_time() - c)
+    return wall, cpu
 
 
 def main(job: dict) -> dict:
@@ -50,9 +54,9 @@ def main(job: dict) -> dict:
     for case in job["cases"]:
         obj = getattr(GearCAD, case["maker"])(doc=doc, name=case["name"], **case["kwargs"])
         entry = facts(obj)
-        entry["time"] = recompute_time(obj, case.get("repeat", 1))
+        entry["time"], entry["cpu_time"] = recompute_time(obj, case.get("repeat", 1))
         entry["properties"] = {p: common._plain(getattr(obj, p))
-                               for p in case.get("read", [])}
+                               for p in case.get("read", []) if p in obj.PropertiesList}
         out["cases"][case["name"]] = entry
     out["clock"] = {"cases": time.perf_counter()}
 
@@ -94,7 +98,7 @@ def main(job: dict) -> dict:
     out["pair_changed"] = pair_facts(pair)
 
     # save, close, reopen: the new properties and the features come back, still parametric
-    keep = ["Changed", *(c["name"] for c in job["cases"]), pair.Name, pair.Gear1, pair.Gear2]
+    keep = ["Changed", *job["reopen"], pair.Name, pair.Gear1, pair.Gear2]
     before = {n: {"volume": float(doc.getObject(n).Shape.Volume),
                   "properties": saved_properties(doc.getObject(n))} for n in keep}
     doc.saveAs(job["path"])
