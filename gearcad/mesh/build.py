@@ -404,9 +404,10 @@ def _internal_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
     """An internal gear: the ring between the rim circle and the tooth boundary, the tooth
     boundary turned like a helical gear's (same hand convention, lead pi |d| / tan(beta)).
 
-    A herringbone ring with a gap: the rim cylinder minus the two (twisted) tooth cores and,
-    between them, the groove cylinder GROOVE_DEPTH m_n outside the root circle (the cores
-    reach into it and end inside it, so the cutters join without touching faces)."""
+    A herringbone ring with a gap: the two ring halves (the upper one mirrored) and, between
+    them, the annulus from the groove circle (GROOVE_DEPTH m_n outside the root circle) to the
+    same rim polygon, its ends at the halves' levels bit for bit, joined by a union (the
+    pieces touch on planes with common vertices)."""
     spec = gear.spec
     feats = gear.features
     _no_part_features(gear, "internal gear")
@@ -423,6 +424,9 @@ def _internal_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
     sample = plan.sample
     rim = parts.circle(rim_r, tol)
     kind = "herringbone" if feats.herringbone else ("helical" if rate else "spur")
+    loop = sample.loop()[::-1]  # material (the ring) on the left
+    convex = _reversed_flags(sample.tiled(sample.convex))
+    lv, an = _levels(0.0, block, 0.0, rate * block, plan.max_slab_angle)
     if gap:
         root_r = spec.reference_root_diameter / 2.0
         groove_r = root_r + HERRINGBONE_CORE_DEPTH * spec.normal_module
@@ -430,26 +434,21 @@ def _internal_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
                 f"the groove (diameter {2 * groove_r:.6g} mm) leaves {rim_r - groove_r:.4g} mm "
                 f"of rim, less than 1 m_n; use rim_diameter >= "
                 f"{2 * (groove_r + spec.normal_module):.6g} mm")
-        over = min(0.5 * gap, spec.normal_module)  # the cores reach into the groove
-        loop = sample.loop()  # the core: material inside the tooth boundary
-        convex = sample.tiled(sample.convex)
-        lv, an = _levels(-over, block + over, -rate * over, rate * (block + over),
-                         plan.max_slab_angle)
-        lower = twisted_prism(loop, convex, lv, an)
-        upper = twisted_prism(loop, convex, b - lv[::-1], an[::-1])
-        groove = prism([parts.circle(groove_r, tol)], block, b - block)
-        cores = m3d.Manifold.batch_boolean([lower, upper, groove], m3d.OpType.Add)
-        body = (prism([rim], 0.0, b) - cores).set_tolerance(CLEANUP_TOLERANCE)
+        lower = twisted_prism(loop, convex, lv, an, fixed=[rim])
+        upper = twisted_prism(loop, convex, b - lv[::-1], an[::-1], fixed=[rim])
+        # the groove zone: the same rim polygon, levels bit for bit those of the halves
+        groove = parts.circle(groove_r, tol)[::-1]  # a hole: clockwise
+        annulus = twisted_prism(groove, np.zeros(len(groove), dtype=bool), [block, b - block],
+                                [0.0, 0.0], fixed=[rim])
+        body = m3d.Manifold.batch_boolean([lower, upper, annulus],
+                                          m3d.OpType.Add).set_tolerance(CLEANUP_TOLERANCE)
         # the rim and groove circles are polygons inscribed to tol: exact areas pi r^2
         volume = (math.pi * rim_r**2 - outline.area()) * (b - gap) \
             + math.pi * (rim_r**2 - groove_r**2) * gap
         flank = twist_error(sample, plan.max_slab_angle) + CLEANUP_TOLERANCE
-        divisions = len(lv) - 1
+        divisions = len(lv) - 1  # per half
         kind = f"herringbone gap {gap:g}"
     else:
-        loop = sample.loop()[::-1]  # material (the ring) on the left
-        convex = _reversed_flags(sample.tiled(sample.convex))
-        lv, an = _levels(0.0, block, 0.0, rate * block, plan.max_slab_angle)
         if feats.herringbone:
             lv = np.concatenate([lv, b - lv[-2::-1]])
             an = np.concatenate([an, an[-2::-1]])
