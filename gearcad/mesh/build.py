@@ -312,14 +312,17 @@ def _rack_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
     A herringbone rack's upper half is the lower half mirrored in the mid plane (it slides
     back); in a gap between the halves the section is the bar below the groove line,
     GROOVE_DEPTH m_n below the root (as the B-rep, :func:`gearcad.solid.body.rack_body`),
-    held at the mid shift; the pieces touch on planes and are joined by a union."""
+    held at the mid shift; the pieces touch on planes and are joined by a union. Without a
+    gap the halves are one extrusion with a level at b/2, every vertex slid by
+    shear * min(z, b - z) (no boolean)."""
     spec = gear.spec
     feats = gear.features
     _no_part_features(gear, "rack")
     b = float(spec.face_width)
     outline = gear.outline
-    # a herringbone's union may move the surface by the cleanup tolerance: chords leave room
-    chord = tol - CLEANUP_TOLERANCE if feats.herringbone else tol
+    gap = float(feats.herringbone_gap or 0.0) if feats.herringbone else 0.0
+    # the gap's union may move the surface by the cleanup tolerance: chords leave room
+    chord = tol - CLEANUP_TOLERANCE if gap else tol
     loop = outline.sample(chord)
     shear = math.tan(spec.beta) * (-1.0 if spec.hand == "right" else 1.0)
     name = (f"rack-mn{spec.normal_module:g}-b{b:g}"
@@ -329,14 +332,23 @@ def _rack_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
     volume = outline.area() * b
     if feats.herringbone:
         require(shear != 0.0, "herringbone", True, "needs a helix angle > 0")
-        gap = require_finite("herringbone_gap", float(feats.herringbone_gap or 0.0))
+        require_finite("herringbone_gap", gap)
         require(0.0 <= gap < b, "herringbone_gap", gap, f"must be >= 0 and < face_width {b:g} mm")
         half = (b - gap) / 2.0
-        lower = _sheared(m3d.CrossSection([loop]).extrude(half), shear)
-        pieces = [lower, lower.mirror((0.0, 0.0, 1.0)).translate((0.0, 0.0, b))]
         volume = outline.area() * (b - gap)
         name += "-herringbone"
-        if gap:
+        flank = chord
+        if not gap:
+            def vee(v: np.ndarray) -> np.ndarray:
+                v = np.array(v, dtype=float)
+                v[:, 0] += shear * np.minimum(v[:, 2], b - v[:, 2])
+                return v
+
+            body = m3d.CrossSection([loop]).extrude(b, n_divisions=1).warp_batch(vee)
+            built.append("herringbone")
+        else:
+            lower = _sheared(m3d.CrossSection([loop]).extrude(half), shear)
+            pieces = [lower, lower.mirror((0.0, 0.0, 1.0)).translate((0.0, 0.0, b))]
             groove_y, x0, x1, y_back = _rack_groove(gear)
             # the bar's corners are the section's own end points (bit for bit where they
             # meet the halves, which are moved by the same shear * half)
@@ -353,11 +365,9 @@ def _rack_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
             pieces.append(bar.extrude(1.0).warp_batch(snap))
             volume += (x1 - x0) * (groove_y - y_back) * gap
             built.append(f"herringbone gap {gap:g}")
-        else:
-            built.append("herringbone")
-        body = m3d.Manifold.batch_boolean(pieces, m3d.OpType.Add).set_tolerance(
-            CLEANUP_TOLERANCE)
-        flank = chord + CLEANUP_TOLERANCE
+            body = m3d.Manifold.batch_boolean(pieces, m3d.OpType.Add).set_tolerance(
+                CLEANUP_TOLERANCE)
+            flank = chord + CLEANUP_TOLERANCE
     else:
         body = _sheared(m3d.CrossSection([loop]).extrude(b), shear)
         flank = tol
