@@ -7,6 +7,10 @@ Run: .venv/bin/python benchmarks/bench_mesh.py
   cost, see bench_outline.py); timed: sampling, twisted prism, proof (goal < 0.05 s);
   the same from a fresh spec (outline generation included) for reference;
 * the 60-step sweep of a z=20/z=40 spur pair (goal < 1 s) and a helical pair (< 5 s).
+
+Columns: median and fastest wall clock, and the median CPU time of the process (it includes
+manifold3d's worker threads, so it can exceed the wall clock on an idle machine; on a loaded
+one the wall clock grows with the load, the CPU time much less).
 """
 
 from __future__ import annotations
@@ -22,17 +26,21 @@ from gearcad.mesh.interference import check_pair
 
 def _median(fn, repeat: int) -> float:
     """Median wall time (s); the fastest run is kept in _LAST (the machine is shared, and the
-    minimum shows what the code costs when nothing else runs)."""
-    times = []
+    minimum shows what the code costs when nothing else runs) and the median CPU time of this
+    process in _CPU (manifold3d's threads included)."""
+    times, cpus = [], []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         fn()
+        cpus.append(time.process_time() - c0)
         times.append(time.perf_counter() - t0)
     _LAST.append(min(times))
+    _CPU.append(statistics.median(cpus))
     return statistics.median(times)
 
 
 _LAST: list[float] = []
+_CPU: list[float] = []
 
 
 def main() -> None:
@@ -73,9 +81,11 @@ def main() -> None:
     w = max(len(r[0]) for r in rows)
     v = max(len(r[1]) for r in rows)
     print(f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
-    print(f"{'case':{w}}  {'what':{v}}  median ms  min ms  notes")
-    for (name, what, t, note), fastest in zip(rows, _LAST, strict=True):
-        print(f"{name:{w}}  {what:{v}}  {t * 1000:9.1f}  {fastest * 1000:6.1f}  {note}")
+    print(f"{'case':{w}}  {'what':{v}}  median ms  min ms  CPU ms  notes")
+    for (name, what, t, note), fastest, cpu in zip(rows, _LAST, _CPU, strict=True):
+        print(f"{name:{w}}  {what:{v}}  {t * 1000:9.1f}  {fastest * 1000:6.1f}  "
+              f"{cpu * 1000:6.1f}  {note}")
+    print(f"load average {os.getloadavg()[0]:.2f} at the end")
 
 
 if __name__ == "__main__":

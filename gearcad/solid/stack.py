@@ -87,7 +87,7 @@ class StackBuilder:
                                 (a.z1, b.z0), "z1 of a zone = z0 of the next")
         self.loops = loops
         self.zones = zones
-        self.shell = ShellBuilder()
+        self.shell = ShellBuilder(located=True)
 
     def build(self) -> TopoDS_Solid:
         if len(self.zones) == 1 and len(self.zones[0].regions) == 1 and (

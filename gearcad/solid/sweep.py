@@ -14,7 +14,10 @@ stage sweeps every loop of its bottom level up to a new level:
 All faces of a stage share their edges with their neighbours and with the levels, so the
 shell is closed by construction, with no sewing and no booleans. Edges carry their exact
 pcurves (straight lines in the face's parameters). The pattern's geometry is built once and
-the other teeth are rigid rotations of it (done in OCC).
+the other teeth are rigid rotations of it (done in OCC); with ``ShellBuilder(located=True)``
+(the stacks of :mod:`gearcad.solid.stack`) a turned pattern's edges and faces are built for
+one pitch only and the other pitches are located copies sharing that geometry (the last
+face, which closes the loop, is built in place; see :mod:`gearcad.solid.located`).
 """
 
 from __future__ import annotations
@@ -41,7 +44,9 @@ from OCP.gp import gp_Ax3, gp_Dir, gp_Dir2d, gp_Pln, gp_Pnt, gp_Pnt2d, gp_Trsf
 from OCP.TColgp import TColgp_Array1OfPnt2d, TColgp_Array2OfPnt
 from OCP.TColStd import TColStd_Array2OfReal
 from OCP.TopAbs import TopAbs_FORWARD, TopAbs_REVERSED
+from OCP.TopLoc import TopLoc_Location
 from OCP.TopoDS import (
+    TopoDS,
     TopoDS_Edge,
     TopoDS_Face,
     TopoDS_Shell,
@@ -119,14 +124,46 @@ class LevelLoop:
     z: float
     edges: list[TopoDS_Edge] = field(default_factory=list)
     vertices: list[TopoDS_Vertex] = field(default_factory=list)
+    #: > 0: the edges of the pattern's copies are located copies of the first ``pitch``
+    #: edges (the last edge, closing the loop, is built in place); 0: all built in place
+    pitch: int = 0
+    #: the copies' locations (identity, step, step^2, ...): one datum for the whole loop, as
+    #: OCC compares locations by their datums
+    locations: list = field(default_factory=list)
+
+
+def _locatable(loop: ProfileLoop) -> bool:
+    return loop.repeats > 1 and loop.step_angle != 0.0 and not loop.closing \
+        and not any(loop.step_offset)
+
+
+def _powers(step: TopLoc_Location, count: int) -> list[TopLoc_Location]:
+    """[identity, step, step^2, ...] (count locations; equal powers compare equal)."""
+    out = [TopLoc_Location()]
+    for _ in range(1, count):
+        out.append(out[-1].Multiplied(step))
+    return out
+
+
+def _copies(template: list, locations: list[TopLoc_Location], last) -> list:
+    """Every copy of the template shapes in loop order; the very last one is ``last``."""
+    out = [template]
+    out += [[shape.Moved(loc) for shape in template] for loc in locations[1:]]
+    flat = [x for part in out for x in part]
+    flat[-1] = last
+    return flat
 
 
 class ShellBuilder:
-    """Collects faces that share edges; ``solid()`` closes them into one solid."""
+    """Collects faces that share edges; ``solid()`` closes them into one solid.
 
-    def __init__(self) -> None:
+    ``located``: loops that are a pattern turned about the axis are built for one pitch and
+    laid down as located copies (shared geometry, see :mod:`gearcad.solid.located`)."""
+
+    def __init__(self, located: bool = False) -> None:
         self.builder = BRep_Builder()
         self.faces: list[TopoDS_Face] = []
+        self.located = located
 
     # --- levels and stages --------------------------------------------------------------
     def loop_level(self, loop: ProfileLoop, hole: bool, z: float, angle: float = 0.0
@@ -142,6 +179,8 @@ class ShellBuilder:
         return self._sweep_loop(ll, z1, rate)
 
     def _level_loop(self, loop: ProfileLoop, hole: bool, angle: float, z: float) -> LevelLoop:
+        if self.located and _locatable(loop):
+            return self._located_level(loop, hole, angle, z)
         entries = _entries(loop)
         templates: dict[tuple, Geom_Curve] = {}
         curves = []
@@ -161,6 +200,30 @@ class ShellBuilder:
             edges.append(self._edge(c, verts[i], verts[(i + 1) % n]))
         return LevelLoop(loop, hole, angle, z, edges, verts)
 
+    def _located_level(self, loop: ProfileLoop, hole: bool, angle: float, z: float
+                       ) -> LevelLoop:
+        """The level of a turned pattern: one pitch of edges, located copies, and the last
+        edge built in place onto the first vertex."""
+        curves = [geom_curve(_rotated_curve(c, angle), z) for c in loop.pattern]
+        p, count = len(curves), loop.repeats
+        step = TopLoc_Location(step_transform(loop.step_angle, (0.0, 0.0)))
+        locs = _powers(step, count)
+        verts = [make_vertex(c.Value(c.FirstParameter())) for c in curves]
+        ends = verts[1:] + [TopoDS.Vertex_s(verts[0].Moved(step))]
+        edges = []
+        for j, c in enumerate(curves):
+            gap = c.Value(c.LastParameter()).Distance(BRep_Tool.Pnt_s(ends[j]))
+            if gap > 1e-6:
+                raise GearError(f"profile curves {j} and {(j + 1) % p} do not meet "
+                                f"(gap {gap:.3g} mm)", "profile_gap", gap, "<= 1e-6 mm")
+            edges.append(self._edge(c, verts[j], ends[j]))
+        last = self._edge(curves[-1].Transformed(locs[-1].Transformation()),
+                          TopoDS.Vertex_s(verts[-1].Moved(locs[-1])), verts[0])
+        all_edges = [TopoDS.Edge_s(e) for e in _copies(edges, locs, last)]
+        all_verts = [TopoDS.Vertex_s(v) for v in _copies(verts, locs, None)[:-1]]
+        all_verts.append(TopoDS.Vertex_s(verts[-1].Moved(locs[-1])))
+        return LevelLoop(loop, hole, angle, z, all_edges, all_verts, p, locs)
+
     def _edge(self, curve: Geom_Curve, v0: TopoDS_Vertex, v1: TopoDS_Vertex,
               p0: float | None = None, p1: float | None = None) -> TopoDS_Edge:
         p0 = curve.FirstParameter() if p0 is None else p0
@@ -174,10 +237,12 @@ class ShellBuilder:
         b = self.builder
         z0, h = ll.z, z1 - ll.z
         angle1 = ll.angle + rate * h
-        entries = _entries(ll.loop)
         radius = max(float(np.max(np.hypot(*np.asarray(c.rational().poles).T)))
                      for c in ll.loop.pattern + ll.loop.closing)
         rot = rotation_bezier(ll.angle, rate, h, radius) if rate else None
+        if ll.pitch:
+            return self._located_sweep(ll, z1, rate, rot)
+        entries = _entries(ll.loop)
         # templates per pattern curve: surface, top curve, start side curve, pcurves
         templates: dict[tuple, _Template] = {}
         for e in entries:
@@ -218,6 +283,61 @@ class ShellBuilder:
             self.faces.append(face.Reversed() if ll.hole else face)
         return LevelLoop(ll.loop, ll.hole, angle1, z1, top_edges, top_verts)
 
+    def _located_sweep(self, ll: LevelLoop, z1: float, rate: float, rot) -> LevelLoop:
+        """:meth:`_sweep_loop` of a located level: the faces of one pitch, located copies,
+        and the face that closes the loop built in place."""
+        z0, h = ll.z, z1 - ll.z
+        angle1 = ll.angle + rate * h
+        loop, p = ll.loop, ll.pitch
+        locs = ll.locations
+        step = locs[1]
+        last_trsf = locs[-1].Transformation()
+        temps = [_template(c, ll.angle, angle1, z0, h, rot) for c in loop.pattern]
+        top_v = [make_vertex(t.top.Value(t.top.FirstParameter())) for t in temps]
+        top_end = top_v[1:] + [TopoDS.Vertex_s(top_v[0].Moved(step))]
+        sides = [self._edge(t.side, ll.vertices[j], top_v[j], 0.0, h)
+                 for j, t in enumerate(temps)]
+        side_end = sides[1:] + [TopoDS.Edge_s(sides[0].Moved(step))]
+        tops = [self._edge(t.top, top_v[j], top_end[j]) for j, t in enumerate(temps)]
+        faces = [self._lateral(temps[j], ll.edges[j], tops[j], sides[j], side_end[j], rate * h,
+                               h, None) for j in range(p)]
+        last_top = self._edge(temps[-1].top.Transformed(last_trsf),
+                              TopoDS.Vertex_s(top_v[-1].Moved(locs[-1])), top_v[0])
+        closure = self._lateral(temps[-1], ll.edges[-1], last_top,
+                                TopoDS.Edge_s(sides[-1].Moved(locs[-1])), sides[0], rate * h,
+                                h, last_trsf)
+        for f in _copies(faces, locs, closure):
+            self.faces.append(f.Reversed() if ll.hole else f)
+        all_tops = [TopoDS.Edge_s(e) for e in _copies(tops, locs, last_top)]
+        all_verts = [TopoDS.Vertex_s(v) for v in _copies(top_v, locs, None)[:-1]]
+        all_verts.append(TopoDS.Vertex_s(top_v[-1].Moved(locs[-1])))
+        return LevelLoop(loop, ll.hole, angle1, z1, all_tops, all_verts, p, locs)
+
+    def _lateral(self, t: _Template, bottom_e: TopoDS_Edge, top_e: TopoDS_Edge,
+                 s0: TopoDS_Edge, s1: TopoDS_Edge, twist: float, h: float,
+                 trsf: gp_Trsf | None) -> TopoDS_Face:
+        """One lateral face of a template (moved by ``trsf`` when built in place)."""
+        b = self.builder
+        face = TopoDS_Face()
+        surface = (Geom_SurfaceOfLinearExtrusion(BRep_Tool.Curve_s(bottom_e, 0.0, 0.0), _DZ)
+                   if t.surface is None else _moved(t.surface, trsf))
+        b.MakeFace(face, surface, TOL)
+        wire = TopoDS_Wire()
+        b.MakeWire(wire)
+        b.Add(wire, bottom_e.Oriented(TopAbs_FORWARD))
+        b.Add(wire, s1.Oriented(TopAbs_FORWARD))
+        b.Add(wire, top_e.Oriented(TopAbs_REVERSED))
+        b.Add(wire, s0.Oriented(TopAbs_REVERSED))
+        wire.Closed(True)
+        b.Add(face, wire)
+        if t.pc_bottom is None:  # cylinder: pcurves from the edges' own (periodic) ranges
+            pcs = _cylinder_pcurves(bottom_e, top_e, twist, h)
+        else:
+            pcs = (t.pc_bottom, t.pc_top, t.pc_start, t.pc_end)
+        for edge, pc in zip((bottom_e, top_e, s0, s1), pcs, strict=True):
+            b.UpdateEdge(edge, pc, face, TOL)
+        return face
+
     # --- caps --------------------------------------------------------------------------------
     def cap(self, outer: list[LevelLoop], holes: list[LevelLoop], up: bool) -> None:
         """A planar face at the loops' height: ``outer`` loops bound it, ``holes`` are cut out;
@@ -241,7 +361,7 @@ class ShellBuilder:
             edges = list(reversed(ll.edges)) if is_hole else ll.edges
             for e in edges:
                 b.Add(wire, e.Oriented(TopAbs_REVERSED if is_hole else TopAbs_FORWARD))
-                if pcurves:
+                if pcurves and not ll.pitch:  # located edges: OCC projects them itself
                     b.UpdateEdge(e, GeomAPI.To2d_s(BRep_Tool.Curve_s(e, 0.0, 0.0), pln), face,
                                  TOL)
             wire.Closed(True)
