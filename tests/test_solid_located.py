@@ -79,3 +79,31 @@ def test_located_volume_equals_face_by_face_sums(kw):
     for i in range(1, m.Extent() + 1):
         bases.Add(m.FindKey(i).Located(TopLoc_Location()))
     assert bases.Extent() <= len(gearcad.Gear(**kw).outline.pattern) + 1 + 2 + 2
+
+
+@pytest.mark.parametrize("kw", [
+    dict(teeth=30, module=2, helix_angle=20, face_width=20),
+    dict(teeth=24, module=2, helix_angle=15, hand="left", face_width=16, herringbone=True,
+         herringbone_gap=4),
+    dict(teeth=20, module=2, face_width=10, bore=10, keyway=True, hub_diameter=20,
+         hub_length=5),
+], ids=["helical", "herringbone-gap", "spur-bore-hub"])
+def test_located_stacks(kw):
+    """Screw sweeps and feature stacks: the pitches are located copies too; volume by
+    Cavalieri from the exact areas (Body.expected_volume), edges shared by two faces."""
+    g = gearcad.Gear(**kw)
+    body = gear_body(g)
+    assert BRepCheck_Analyzer(body.solid).IsValid()
+    assert check_solid(body.solid, body.expected_volume) == pytest.approx(
+        body.expected_volume, rel=1e-7)
+    assert located_volume(body.solid) == pytest.approx(solid_volume(body.solid), rel=1e-12)
+    edge_faces = TopTools_IndexedDataMapOfShapeListOfShape()
+    TopExp.MapShapesAndAncestors_s(body.solid, TopAbs_EDGE, TopAbs_FACE, edge_faces)
+    assert {edge_faces.FindFromIndex(i).Size() for i in range(1, edge_faces.Extent() + 1)} \
+        == {2}
+    bases = TopTools_IndexedMapOfShape()
+    m = TopTools_IndexedMapOfShape()
+    TopExp.MapShapes_s(body.solid, TopAbs_FACE, m)
+    for i in range(1, m.Extent() + 1):
+        bases.Add(m.FindKey(i).Located(TopLoc_Location()))
+    assert bases.Extent() < m.Extent() / 3  # most faces are located copies
