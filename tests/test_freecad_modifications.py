@@ -47,6 +47,8 @@ CASES = {
                                                   "end_relief_length": 4,
                                                   "helix_correction": 0.01,
                                                   "helix_angle": 10}),
+    "crowned_chamfer": ("make_gear", {"teeth": 20, "module": 2, "crowning": 0.02,
+                                      "tooth_chamfer": 0.5}),
     "cycloidal_default": ("make_cycloidal_gear", {}),
     "cycloidal_wheel_helical_bore": ("make_cycloidal_gear", {"teeth": 40, "module": 0.8,
                                                              "mate_teeth": 10,

@@ -27,22 +27,6 @@ import Part
 V = App.Vector
 
 
-def check_lead_modified(gear: Any) -> None:
-    """GearError for what lofted teeth cannot carry: tooth chamfers and rounds, and a
-    herringbone gap on an internal gear (holes, hubs and webs are cut from the lofted body as
-    from any other)."""
-    from gearcad.errors import GearError
-
-    f = gear.features
-    for key in ("tooth_chamfer", "tooth_round"):
-        if getattr(f, key, None):
-            raise GearError(f"{key} with lead modifications is not supported yet", key,
-                            getattr(f, key), "none on a gear with lead modifications")
-    if getattr(gear.spec, "internal", False) and f.herringbone and f.herringbone_gap:
-        raise GearError("a herringbone gap on an internal gear is not supported",
-                        "herringbone_gap", f.herringbone_gap, "0 for internal gears")
-
-
 def _knots(vector: Any) -> tuple[list[float], list[int]]:
     import numpy as np
 
@@ -108,30 +92,63 @@ def lofted_body(gear: Any) -> Part.Solid:
     """The toothed body z in [0, b] of a gear with lead modifications (mm), external or
     internal (the ring out to ``spec.rim_outer_diameter()``), herringbone included.
 
-    A herringbone's halves are each modified over their own width (both ends of a half are
-    tooth ends): the lower half is lofted from the spec with ``face_width`` = (b - gap) / 2
-    (validated again: an end relief longer than half of it is refused), the upper half is its
-    mirror image in the mid plane, as the unmodified herringbone (and the B-rep backend,
-    gearcad/lofted_sections.py) does.
+    Tip edge chamfers and rounds are cut from it with the cutter rings of
+    :mod:`GearCAD.shapes`. A herringbone's halves are each modified over their own width (both
+    ends of a half are tooth ends): the lower half is lofted from the spec with
+    ``face_width`` = (b - gap) / 2 (validated again: an end relief longer than half of it is
+    refused), the upper half is its mirror image in the mid plane, as the unmodified
+    herringbone (and the B-rep backend, gearcad/lofted_sections.py) does; an internal
+    herringbone's gap is the groove of :func:`GearCAD.shapes.herringbone_ring`.
     """
     import dataclasses
 
     from GearCAD import shapes
 
-    check_lead_modified(gear)
     spec, f = gear.spec, gear.features
-    b = spec.face_width
+    b, m = spec.face_width, spec.normal_module
+    r_min, r_max = shapes.outline_radii(spec.outline)
+    edge = shapes._tip_edge(f, r_max - r_min, b)  # chamfer or round, checked (GearError)
     gap = float(f.herringbone_gap or 0.0) if f.herringbone else 0.0
     height = (b - gap) / 2 if f.herringbone else b
     block_spec = dataclasses.replace(spec, face_width=height) if f.herringbone else spec
     block = lofted_teeth(block_spec)
     if spec.internal:
-        block = ring_around(block, spec.rim_outer_diameter(), height)
-    if not f.herringbone:
+        rim = spec.rim_outer_diameter()
+        block = ring_around(block, rim, height)
+        if f.herringbone and gap:
+            groove = spec.reference_root_diameter + 2 * shapes.GROOVE_DEPTH * m
+            shapes.groove_wall_error("rim", gap, (rim - groove) / 2, m,
+                                     f"rim_diameter >= {groove + 2 * m:.6g} mm")
+            block = shapes.herringbone_ring(block, b, gap, groove, rim)
+        elif f.herringbone:
+            block = shapes.herringbone_body(block, b)
+        return shapes.cut_tip_edges(block, gear) if edge is not None else block
+    if f.herringbone:
+        block = shapes.herringbone_body(block, b, gap, 2 * (r_min - shapes.GROOVE_DEPTH * m))
+    if edge is None:
         return block
-    r_min = shapes.outline_radii(spec.outline)[0]
-    groove = 2 * (r_min - shapes.GROOVE_DEPTH * spec.normal_module)
-    return shapes.herringbone_body(block, b, gap, groove)
+    return cut_external_tip_edges(block, gear, edge, r_min, r_max)
+
+
+def cut_external_tip_edges(body: Part.Solid, gear: Any, edge: Any, r_min: float,
+                           r_max: float) -> Part.Solid:
+    """The lofted body of an external gear with its tip edges chamfered or rounded at both
+    end faces: the two revolved cutter rings of :func:`GearCAD.shapes.tip_edge_tools` (the
+    B-rep backend's cutters) removed in one boolean, their seams in tooth spaces (the top
+    one turned with the helix)."""
+    from GearCAD import shapes
+
+    spec = gear.spec
+    b = spec.face_width
+    z = spec.outline.repeats
+    turn = 0.0
+    if spec.helix_angle and not gear.features.herringbone:
+        lead = math.pi * spec.pitch_diameter / math.tan(spec.beta)
+        turn = 360.0 * b / lead * (1 if spec.hand == "right" else -1)
+    tools = shapes.tip_edge_tools(edge, r_max, 0.0, b, internal=False,
+                                  margin=min(1.0, 0.5 * (r_max - r_min - edge.size)),
+                                  seams=(180.0 / z, 180.0 / z + turn))
+    return body.cut(tools).removeSplitter()
 
 
 def ring_around(core: Part.Solid, rim_diameter: float, height: float) -> Part.Solid:
