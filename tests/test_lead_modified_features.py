@@ -238,3 +238,21 @@ def test_printing_bottom_chamfer_on_a_crowned_gear():
     removed = plain.proof.volume - pm.proof.volume
     r_a = g.spec.reference_tip_diameter / 2
     assert 0 < removed < math.pi * (r_a**2 - (r_a - 0.4) ** 2) * 0.4
+
+
+def test_chamfered_end_relief_volume_regression():
+    # regression (random sweep): the default integration rule on the flanks trimmed by the
+    # chamfer cone was off by 0.04 mm^3 (6e-6 of the part); the plane sections of the solid
+    # at heights inside the chamfer match the exact area minus the area beyond the cone
+    g = gearcad.Gear(teeth=17, module=1.0, helix_angle=25.0, face_width=25.0,
+                     end_relief=0.006, end_relief_length=2.0, tooth_chamfer=0.3)
+    solid = checked_solid(g)  # raises on a volume mismatch (1e-6 relative)
+    z = np.linspace(-12.5, 12.5, 201)
+    a = np.array([abs(g.outline_at(zi).area()) for zi in z])
+    w = np.ones(len(z))
+    w[1:-1:2], w[2:-1:2] = 4, 2
+    teeth = float(w @ a) * (z[1] - z[0]) / 3
+    # the chamfer ring: at most the annulus r_a - 0.3 .. r_a over 0.3 mm at each end
+    r_a = g.spec.reference_tip_diameter / 2
+    removed = teeth - check_solid(solid, None)
+    assert 0 < removed < 2 * math.pi * (r_a**2 - (r_a - 0.3) ** 2) * 0.3

@@ -6,7 +6,8 @@ b (engine height z_e = z - b/2); a helical gear's section at solid height z is t
 ``twist_rate(spec) * z`` (the convention of :mod:`gearcad.solid.body`: counter-clockwise going
 +z for a right hand).
 
-Every pattern segment j becomes one tensor-product B-spline surface S_j(s, z):
+Every pattern segment j becomes one tensor-product B-spline surface S_j(s, z), its poles
+fitted by :mod:`gearcad.lofted_poles` (numpy only, shared with the FreeCAD workbench):
 
 * u-direction: the segment's own parameter s in [0, 1], a clamped degree-6 B-spline with the
   knots of a fit of the mid-face segment (:func:`gearcad.solid.fit.fit_segment`); at every
@@ -34,7 +35,6 @@ features: booleans with the unmodified solid's loops (see :func:`lofted_solid`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 from OCP.Geom import Geom_BSplineCurve, Geom_BSplineSurface
@@ -43,12 +43,13 @@ from OCP.TColgp import TColgp_Array2OfPnt
 from OCP.TopAbs import TopAbs_FORWARD, TopAbs_REVERSED
 from OCP.TopoDS import TopoDS_Face, TopoDS_Solid, TopoDS_Wire
 
+from gearcad import lofted_poles as _poles
 from gearcad.errors import GearError
+from gearcad.lofted_poles import LOFT_TOLERANCE, U_DEGREE, V_DEGREE, LoftedSurfaces
 from gearcad.lofted_sections import (
     LeadBlocks,
     expected_volume,
     lead_blocks,
-    section_at,
     smooth_zones,
     teeth_volume,
     tip_edge_faces,
@@ -56,46 +57,17 @@ from gearcad.lofted_sections import (
 )
 from gearcad.solid.body import (
     GROOVE_DEPTH,
-    face_width,
     rim_diameter,
     ring_groove_radius,
     tooth_zones,
     twist_rate,
 )
-from gearcad.solid.check import check_solid
+from gearcad.solid.check import VOLUME_TOLERANCE, check_solid
 from gearcad.solid.edges import int_array, make_vertex, point_array, real_array, step_transform
 from gearcad.solid.features import plan_features
-from gearcad.solid.fit import basis_matrix, fit_segment, full_knots
 from gearcad.solid.profile import EDGE_TOLERANCE, circle_loop
 from gearcad.solid.stack import LoopDef, Zone, build_stack, stack_volume
 from gearcad.solid.sweep import LevelLoop, ShellBuilder, _line2d
-
-#: largest distance (mm) of the lofted flank surfaces from the exact modified flanks
-LOFT_TOLERANCE = 1e-3  # 1 micrometre
-#: the u-fit (profile direction) gets this share of the tolerance
-PROFILE_SHARE = 0.2
-U_DEGREE = 6
-V_DEGREE = 5
-_U_PER_SPAN = 12  # fit samples per u-span
-_CHECK_U = 24  # check samples per u-span
-_V_PER_SPAN = 6  # fit heights per v-span
-_MAX_V_SPANS = 256
-
-
-@dataclass(frozen=True)
-class LoftedSurfaces:
-    """Poles of the pattern's surfaces: ``poles[j]`` (n_u, n_v, 3) mm for pattern segment j,
-    its u knot vector ``u_knots[j]`` (full, clamped, degree ``U_DEGREE``), the shared v knot
-    vector ``v_knots`` (full, mm, degree ``V_DEGREE``), the measured ``deviation`` (mm) and the
-    face width ``b``."""
-
-    poles: tuple[np.ndarray, ...]
-    u_knots: tuple[np.ndarray, ...]
-    v_knots: np.ndarray
-    deviation: float
-    b: float
-    repeats: int
-    step_angle: float
 
 
 def _supported(gear) -> None:
@@ -104,161 +76,12 @@ def _supported(gear) -> None:
                         repr(gear), "a Gear with crowning, end relief or helix correction")
 
 
-def _v_knots(zones: list[tuple[float, float]], per_zone: int) -> np.ndarray:
-    inner: list[float] = []
-    for k, (z0, z1) in enumerate(zones):
-        pts = np.linspace(z0, z1, per_zone + 1)
-        if k:
-            inner += [z0] * (V_DEGREE - 1)  # C0 at the kink (V_DEGREE - 1 more = multiplicity p)
-        inner += list(pts[1:-1])
-        if k < len(zones) - 1:
-            inner.append(z1)
-    return np.concatenate([np.full(V_DEGREE + 1, zones[0][0]), inner,
-                           np.full(V_DEGREE + 1, zones[-1][1])])
-
-
-def _heights(zones: list[tuple[float, float]], per_zone: int, per_span: int,
-             offset: float) -> np.ndarray:
-    """Heights inside every v-span (``offset`` in [0, 1) of a sub-step), plus the zone ends."""
-    out = []
-    for z0, z1 in zones:
-        n = per_zone * per_span
-        u = (np.arange(n) + offset) / n
-        out.append(z0 + (z1 - z0) * u)
-        out.append([z1])
-    return np.unique(np.concatenate(out + [[zones[0][0]]]))
-
-
-def _rotate(points: np.ndarray, angle: float) -> np.ndarray:
-    c, s = math.cos(angle), math.sin(angle)
-    return points @ np.array([[c, s], [-s, c]])
-
-
-class _Sections:
-    """Exact twisted pattern segments at solid heights z (cached outlines)."""
-
-    def __init__(self, spec, b: float) -> None:
-        self.gear, self.b, self.rate = spec, b, twist_rate(spec)
-        self.cache: dict[float, object] = {}
-
-    def outline(self, z: float):
-        key = float(z)
-        if key not in self.cache:
-            self.cache[key] = section_at(self.gear, key, self.b)
-        return self.cache[key]
-
-    def points(self, j: int, z: float, s: np.ndarray) -> np.ndarray:
-        seg = self.outline(z).pattern[j]
-        return _rotate(seg.points(s), self.rate * z)
-
-    def tangents(self, j: int, z: float) -> np.ndarray:
-        seg = self.outline(z).pattern[j]
-        return _rotate(seg.derivatives(np.array([0.0, 1.0])), self.rate * z)
-
-
-def _u_fit_matrix(t: np.ndarray):
-    """The linear map (end points, end derivatives, samples) -> poles of the clamped fit with
-    knot vector ``t`` (degree ``U_DEGREE``), and its sample parameters."""
-    p = U_DEGREE
-    n = len(t) - p - 1
-    knots = np.unique(t)
-    u = np.linspace(0.0, 1.0, _U_PER_SPAN + 1)[:-1]
-    s = np.append((knots[:-1, None] + np.diff(knots)[:, None] * u[None, :]).ravel(), 1.0)
-    a = basis_matrix(t, p, s)
-    free = list(range(2, n - 2))
-    pinv = np.linalg.pinv(a[:, free]) if free else np.zeros((0, len(s)))
-    return s, a, free, pinv, (t[p + 1] - t[1]) / p, (t[n + p - 1] - t[n - 1]) / p
-
-
-def _u_poles(pts: np.ndarray, ends: np.ndarray, ders: np.ndarray, fit) -> np.ndarray:
-    s, a, free, pinv, h0, h1 = fit
-    n = a.shape[1]
-    poles = np.zeros((n, 2))
-    poles[0], poles[-1] = ends
-    poles[1] = ends[0] + ders[0] * h0
-    poles[-2] = ends[1] - ders[1] * h1
-    fixed = [0, 1, n - 2, n - 1]
-    if free:
-        poles[free] = pinv @ (pts - a[:, fixed] @ poles[fixed])
-    return poles
-
-
 def lofted_surfaces(gear, tolerance: float = LOFT_TOLERANCE) -> LoftedSurfaces:
-    """Fit the pattern's surfaces (see the module docstring); GearError if the deviation
-    cannot be brought within ``tolerance`` mm."""
-    spec = lead_blocks(gear).spec  # a herringbone half: its own face width
-    b = face_width(spec)
-    sections = _Sections(spec, b)
-    zones = smooth_zones(spec, b)
-    pattern = spec.outline.pattern
-    n_seg = len(pattern)
-    # u knots: fit of the most modified section (a face end) and of mid-face, the finer one
-    u_knot_vectors, u_fits = [], []
-    for j in range(n_seg):
-        best = None
-        for z in (0.0, b / 2, b):
-            seg = sections.outline(z).pattern[j]
-            f = fit_segment(seg, PROFILE_SHARE * tolerance, U_DEGREE)
-            if best is None or len(f.knots) > len(best.knots):
-                best = f
-        t = full_knots(best.knots, U_DEGREE)
-        u_knot_vectors.append(t)
-        u_fits.append(_u_fit_matrix(t))
-    per_zone = 2
-    while True:
-        tv = _v_knots(zones, per_zone)
-        nv = len(tv) - V_DEGREE - 1
-        zf = _heights(zones, per_zone, _V_PER_SPAN, 0.0)
-        bv = basis_matrix(tv, V_DEGREE, zf)
-        greville = np.array([tv[i + 1:i + V_DEGREE + 1].mean() for i in range(nv)])
-        # end rows held: the caps are the exact (fitted) end sections
-        inner = list(range(1, nv - 1))
-        pinv_v = np.linalg.pinv(bv[1:-1][:, inner])
-        poles_all = []
-        for j in range(n_seg):
-            fit = u_fits[j]
-            rows = []
-            for z in zf:
-                pts = sections.points(j, z, fit[0])
-                ends = sections.points(j, z, np.array([0.0, 1.0]))
-                rows.append(_u_poles(pts, ends, sections.tangents(j, z), fit))
-            data = np.stack(rows, axis=1)  # (n_u, len(zf), 2)
-            q = np.zeros((data.shape[0], nv, 2))
-            q[:, 0], q[:, -1] = data[:, 0], data[:, -1]
-            rhs = data[:, 1:-1] - (bv[1:-1, 0][None, :, None] * q[:, :1]
-                                   + bv[1:-1, -1][None, :, None] * q[:, -1:])
-            q[:, inner] = np.einsum("kz,uzc->ukc", pinv_v, rhs)
-            poles3 = np.concatenate([q, np.broadcast_to(greville[None, :, None],
-                                                        (q.shape[0], nv, 1))], axis=2)
-            poles_all.append(poles3)
-        dev = _deviation(sections, poles_all, u_knot_vectors, tv, zones, per_zone)
-        if dev <= tolerance:
-            return LoftedSurfaces(tuple(poles_all), tuple(u_knot_vectors), tv, dev, b,
-                                  spec.outline.repeats, spec.outline.step_angle)
-        if per_zone >= _MAX_V_SPANS:
-            raise GearError(f"the lofted flanks deviate {dev * 1e3:.3g} um from the exact "
-                            "modified flanks", "lead_modification", dev,
-                            f"<= {tolerance * 1e3:g} um")
-        per_zone *= 2
-
-
-def _deviation(sections: _Sections, poles_all, u_knot_vectors, tv, zones, per_zone) -> float:
-    """Largest parameter-matched distance (mm) between the surfaces and the exact twisted
-    segments at heights between the fitted ones (and at the fitted ones' neighbours)."""
-    zc = _heights(zones, per_zone, 7, 0.3183)  # never at a fitted height (k / 6 of a span)
-    bv = basis_matrix(tv, V_DEGREE, zc)
-    worst = 0.0
-    for j, (poles, t) in enumerate(zip(poles_all, u_knot_vectors, strict=True)):
-        knots = np.unique(t)
-        u = (np.arange(_CHECK_U) + 0.5) / _CHECK_U
-        s = np.concatenate([(knots[:-1, None] + np.diff(knots)[:, None] * u).ravel(),
-                            [0.0, 1.0]])
-        bu = basis_matrix(t, U_DEGREE, s)
-        surf = np.einsum("su,uvc,zv->zsc", bu, poles[..., :2], bv)
-        for k, z in enumerate(zc):
-            err = np.linalg.norm(surf[k] - sections.points(j, z, s), axis=1)
-            worst = max(worst, float(err.max()))
-    return worst
+    """The fitted poles of ``gear``'s lofted flanks (:func:`gearcad.lofted_poles.lofted_surfaces`,
+    numpy only, shared with the FreeCAD workbench) for one block: the gear's, or a
+    herringbone half's spec with its own face width (:func:`gearcad.lofted_sections.lead_blocks`);
+    GearError if the deviation cannot be brought within ``tolerance`` mm."""
+    return _poles.lofted_surfaces(lead_blocks(gear).spec, tolerance)
 
 
 def _surface(poles: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> Geom_BSplineSurface:
@@ -461,13 +284,48 @@ def lofted_solid(gear, check: bool = True) -> TopoDS_Solid:
     else:
         solid, expected = _with_features(gear, solid, blocks, teeth)
     if check:
-        volume = check_solid(solid, expected, what=repr(gear))
-        bound = blocks.count * lateral_area(ls) * ls.deviation + 1e-9 * expected
+        check_solid(solid, None, what=repr(gear))  # valid, one closed solid
+        volume = measured_volume(solid)
+        bound = min(blocks.count * lateral_area(ls) * ls.deviation + 1e-9 * expected,
+                    VOLUME_TOLERANCE * expected)
         if not abs(volume - expected) <= bound:
             raise GearError(f"{gear!r}: check volume failed: {volume:.9g} mm^3, expected "
                             f"{expected:.9g} mm^3 within {bound:.3g}", "check:volume", volume,
                             f"{expected:.9g} +- {bound:.3g} mm^3")
     return solid
+
+
+def measured_volume(solid) -> float:
+    """Volume (mm^3) of ``solid`` as :func:`gearcad.solid.volume.solid_volume` integrates it,
+    except the trimmed B-spline faces (lofted flanks cut by a tip edge cutter), taken by OCC's
+    adaptive rule (Eps 1e-9) as that module does for tori: its default rule was off by
+    0.038 mm^3 (3 % of the chamfer, 6e-6 of the part) on a z = 17, m = 1, b = 25 end-relieved
+    gear with a 0.3 mm chamfer, where the adaptive rule and the plane sections agree with the
+    removed volume by quadrature to 1e-6 mm^3."""
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
+    from OCP.BRepGProp import BRepGProp_Domain, BRepGProp_Face, BRepGProp_Vinert
+    from OCP.GeomAbs import GeomAbs_BSplineSurface
+    from OCP.TopAbs import TopAbs_FACE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    from gearcad.solid.volume import _bspline_face_volume, solid_volume
+
+    total, cache = 0.0, {}
+    origin = gp_Pnt(0, 0, 0)
+    ex = TopExp_Explorer(solid, TopAbs_FACE)
+    while ex.More():
+        face = TopoDS.Face_s(ex.Current())
+        ex.Next()
+        if BRepAdaptor_Surface(face, False).GetType() == GeomAbs_BSplineSurface:
+            value = _bspline_face_volume(face, cache)  # None if trimmed
+            if value is None:
+                value = BRepGProp_Vinert(BRepGProp_Face(face), BRepGProp_Domain(face), origin,
+                                         origin, 1e-9).Mass()
+            total += value
+        else:
+            total += solid_volume(face)
+    return total
 
 
 def _prism(loops: dict, regions, z0: float, z1: float) -> TopoDS_Solid:
