@@ -319,3 +319,34 @@ def test_freecad_tip_edges_match_the_brep(tmp_path):
                 else gearcad.Gear(internal=maker == "make_internal_gear", **kw))
         brep = solid_volume(checked_solid(part))
         assert facts["volume"] == pytest.approx(brep, rel=1e-4), name
+
+
+@pytest.mark.parametrize("kw", [
+    dict(teeth=14, module=1.0, face_width=5.0, tooth_chamfer=0.3, helix_angle=10.0),
+    dict(teeth=24, module=1.0, face_width=8.0, tooth_round=0.3, bore=8.0, keyway=True,
+         hub_diameter=14.0, hub_length=4.0, hub_side="both", set_screw=3.0),
+    dict(teeth=24, module=1.0, face_width=10.0, tooth_round=0.3, helix_angle=25.0,
+         herringbone=True, bore=6.0, web_thickness=4.0, lightening_holes=4),
+])
+def test_one_tooth_cut_laid_down_equals_the_whole_cut(kw):
+    """The fast path (one tooth's sector cut, z copies sewn to the core) gives a valid solid
+    whose volume equals the independent integration and the whole-body boolean's."""
+    from gearcad.solid.body import gear_body
+    from gearcad.solid.check import check_solid
+    from gearcad.solid.tip_cutters import cut_tip_edges, sector_cut
+    from gearcad.tip_edges import tip_edge, tip_extreme
+
+    g = gearcad.Gear(**kw)
+    body = gear_body(g)
+    edge = tip_edge(g.features)
+    tip = tip_extreme(g.outline)
+    fast = sector_cut(g, body, edge, tip, 0.5)
+    assert fast is not None
+    size = edge.size
+    removed = 2 * removed_per_end(g.outline, g.spec.reference_tip_diameter / 2, size, edge.kind)
+    assert check_solid(fast, body.expected_volume - removed) == pytest.approx(
+        body.expected_volume - removed, rel=REL)
+    if "set_screw" not in kw and not kw.get("herringbone"):  # the slow path once
+        whole, _ = cut_tip_edges(body.solid, g, kw["face_width"])
+        assert solid_volume(whole) == pytest.approx(solid_volume(fast), rel=REL)
+    assert solid_volume(checked_solid(g)) > 0  # the public path (with the set screws)

@@ -28,7 +28,9 @@ def apply_cuts(shape: TopoDS_Shape, body, gear) -> tuple[TopoDS_Shape, float]:
     """Cut the set screws and the tip edge chamfer or round (:mod:`gearcad.solid.tip_cutters`);
     returns (shape, removed volume in mm^3)."""
     plan = body.plan
-    removed = 0.0
+    # chamfer or round on the tip edges at both ends (gears, internal gears, racks), first:
+    # on the plain body one tooth is cut and laid down on the others
+    shape, removed = cut_tip_edges(shape, gear, body.face_width, body=body)
     if plan.set_screw is not None:
         r = plan.set_screw / 2
         for side in plan.hub_sides:
@@ -39,7 +41,4 @@ def apply_cuts(shape: TopoDS_Shape, body, gear) -> tuple[TopoDS_Shape, float]:
                 plan.hub_radius + 1.0).Shape()
             shape = _cut(shape, tool, "set_screw")
             removed += set_screw_volume(plan.set_screw, plan.hub_radius, plan.loops["bore"])
-    # chamfer or round on the tip edges at both ends (gears, internal gears, racks)
-    shape, tip_removed = cut_tip_edges(shape, gear, body.face_width)
-    removed += tip_removed
     return shape, removed

@@ -5,10 +5,14 @@ when revolved about z for a gear, a wedge or quarter-cylinder prism along x for 
 volume it removes comes from :func:`gearcad.tip_edges.removed_volume` (quadrature of the exact
 outline), so the checked volume stays independent of the boolean.
 
-Speed: the cone crosses the end face transversally (it continues ``margin`` below it) instead
-of ending on it with an edge in the face's plane; both cutters go into one boolean, run in
-parallel. On a z=20 m=2 spur gear this took the cut from 1.7 s to 0.7-1.2 s, on the z=30
-helical case from 5.0 s to 2.9 s (benchmarks/bench_solid.py has the rows).
+Speed (benchmarks/bench_solid.py --tip-edges): OCC's boolean costs about the same for every
+cone/torus-flank pair, so an external gear's tooth is cut once and laid down on the others
+(:func:`sector_cut`: the body rebuilt as a core with the section features and z sewn copies
+of one tooth's sector; the volume check then runs on the result as always). Otherwise (internal
+gears, a herringbone gap, features reaching the root, a body already cut) the whole body is cut,
+with the cone crossing the end face transversally (it continues ``margin`` below it) and both
+rings in one parallel boolean (on a z=20 m=2 spur gear 1.7 s -> 0.7-1.2 s, before the sector
+cut).
 
 Callable on their own (e.g. for lofted solids): :func:`tip_edge_cutter` (kind, size, tip
 radius, end face, internal) and :func:`cut_tip_edges`.
@@ -99,11 +103,13 @@ def _cut_all(shape: TopoDS_Shape, tools: list[TopoDS_Shape], what: str) -> TopoD
 
 
 def cut_tip_edges(shape: TopoDS_Shape, gear, face_width: float,
-                  faces: tuple[tuple[float, bool], ...] | None = None
+                  faces: tuple[tuple[float, bool], ...] | None = None, body=None
                   ) -> tuple[TopoDS_Shape, float]:
     """Chamfer or round the tip edges of ``gear`` (its ``features.tooth_chamfer`` or
     ``tooth_round``) on the end faces ``faces`` ((z, material above), default z = 0 and
-    z = face width); returns (shape, removed volume in mm^3). Gear, internal gear or rack."""
+    z = face width); returns (shape, removed volume in mm^3). Gear, internal gear or rack.
+    ``body``: the :class:`gearcad.solid.body.Body` that ``shape`` is, unchanged: then an
+    external gear's tooth is cut once and laid down (:func:`sector_cut`)."""
     edge = tip_edge(gear.features)
     if edge is None:
         return shape, 0.0
@@ -127,9 +133,167 @@ def cut_tip_edges(shape: TopoDS_Shape, gear, face_width: float,
         slide = abs(math.tan(spec.beta)) * face_width
         x0, x1 = float(np.min(x)) - slide - 1.0, float(np.max(x)) + slide + 1.0
         tools = [rack_tip_edge_cutter(edge, tip, z, up, x0, x1, margin) for z, up in faces]
-    else:  # seams at angle 0 (moved into a tooth space, the cut came out right but the
+    else:
+        if (body is not None and faces == ((0.0, True), (face_width, False)) and not internal
+                and shape.IsSame(body.solid)):
+            cut = sector_cut(gear, body, edge, tip, margin)
+            if cut is not None:
+                return cut, len(faces) * removed_volume(edge, outline, tip, internal, rack)
+        # seams at angle 0 (moved into a tooth space, the cut came out right but the
         # volume check's closed-form cylinder rule mis-integrated a tip land whose pcurves
         # then straddle the cylinder's u seam; FreeCAD 0.20 needs them moved, see shapes.py)
         tools = [tip_edge_cutter(edge, tip, z, up, internal, margin) for z, up in faces]
     shape = _cut_all(shape, tools, edge.parameter)
     return shape, len(faces) * removed_volume(edge, outline, tip, internal, rack)
+
+
+# --- one tooth cut, z copies sewn ----------------------------------------------------------
+def _faces(shape) -> list:
+    from OCP.TopAbs import TopAbs_FACE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    out = []
+    ex = TopExp_Explorer(shape, TopAbs_FACE)
+    while ex.More():
+        out.append(TopoDS.Face_s(ex.Current()))
+        ex.Next()
+    return out
+
+
+def _face_point(face) -> tuple[float, float, float]:
+    """A point inside ``face`` (the middle of its parameter range), mm."""
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
+    from OCP.BRepTools import BRepTools
+
+    u0, u1, v0, v1 = BRepTools.UVBounds_s(face)
+    p = BRepAdaptor_Surface(face).Value(0.5 * (u0 + u1), 0.5 * (v0 + v1))
+    return p.X(), p.Y(), p.Z()
+
+
+def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_Shape | None:
+    """The chamfer/round cut on ONE tooth and laid down on the others: the body is rebuilt as
+    a core (the stack's features inside radius r_in = r_f - 0.5 m_n, its outer loop z arcs
+    turning with the teeth) and z copies of one tooth's sector (r_in to the outline, between
+    the middles of the two root arcs), the sector cut by the rings, all faces but the shared
+    ones sewn into one solid. None when the gear does not suit (herringbone gap, features
+    reaching r_in, no root arc to split, or the sewing fails): the caller cuts the whole body.
+    """
+    import numpy as np
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeSolid, BRepBuilderAPI_Sewing
+    from OCP.BRepCheck import BRepCheck_Analyzer
+    from OCP.gp import gp_Trsf
+    from OCP.TopAbs import TopAbs_SHELL
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopLoc import TopLoc_Location
+    from OCP.TopoDS import TopoDS
+
+    from gearcad.solid.profile import ProfileCurve, ProfileLoop, arc_curve, line_curve, outline_loop
+    from gearcad.solid.stack import LoopDef, Zone, build_stack
+
+    spec, f = gear.spec, gear.features
+    if getattr(spec, "internal", False) or (f.herringbone and f.herringbone_gap):
+        return None
+    z = gear.outline.repeats
+    m = spec.normal_module
+    r_f = spec.reference_root_diameter / 2
+    r_in = r_f - 0.5 * m
+    plan = body.plan
+    for loop in plan.loops.values():
+        pts = np.vstack([c.sample(8) for c in loop.curves])
+        if np.max(np.hypot(pts[:, 0], pts[:, 1])) > r_in - 0.1 * m:
+            return None
+    teeth = outline_loop(gear.outline, exact_area=gear.outline.area()).counter_clockwise()
+    pat = list(teeth.pattern)
+    # the root arc of the pattern (about the axis), split at its middle
+    roots = [k for k, c in enumerate(pat) if c.circle is not None
+             and abs(c.circle[0]) < 1e-12 and abs(c.circle[1]) < 1e-12
+             and abs(c.circle[2] - r_f) < 0.05 * m]
+    if len(roots) != 1 or teeth.closing:
+        return None
+    j = roots[0]
+    cx, cy, rr, a0, a1 = pat[j].circle
+    amid = 0.5 * (a0 + a1)
+    step = teeth.step_angle
+    rot = np.array([[math.cos(-step), -math.sin(-step)], [math.sin(-step), math.cos(-step)]])
+    before = [ProfileCurve(circle=(0.0, 0.0, rr, amid - step, a1 - step))]
+    before += [c.transformed(rot) for c in pat[j + 1:]]
+    after = pat[:j] + [ProfileCurve(circle=(0.0, 0.0, rr, a0, amid))]
+    start_angle, end_angle = amid - step, amid
+    p_end = (rr * math.cos(end_angle), rr * math.sin(end_angle))
+    p_start = (rr * math.cos(start_angle), rr * math.sin(start_angle))
+    q_end = (r_in * math.cos(end_angle), r_in * math.sin(end_angle))
+    q_start = (r_in * math.cos(start_angle), r_in * math.sin(start_angle))
+    sector = ProfileLoop(tuple(before + after + [line_curve(p_end, q_end),
+                                                 arc_curve(r_in, end_angle, start_angle),
+                                                 line_curve(q_start, p_start)]))
+    arcs = ProfileLoop((arc_curve(r_in, start_angle, end_angle),), z, step)
+    rate = body.twist_rate
+    form = (lambda lp: lp.for_sweep()) if rate else (lambda lp: lp)
+    toothed = [zn for zn in body.zones if "teeth" in zn.keys()]
+    sector_zones = [Zone(zn.z0, zn.z1, (("sector", ()),), zn.rate, zn.angle0) for zn in toothed]
+    for a, b in zip(sector_zones, sector_zones[1:], strict=False):
+        if abs(a.z1 - b.z0) > 1e-12:
+            return None
+    core_loops = {"teeth": LoopDef(form(arcs), twists=True)}
+    core_loops.update({k: LoopDef(v) for k, v in plan.loops.items()})
+    try:
+        one = build_stack({"sector": LoopDef(form(sector), twists=True)}, sector_zones)
+        core = build_stack(core_loops, list(body.zones))
+        b = body.face_width
+        tools = [tip_edge_cutter(edge, tip, zf, up, False, margin,
+                                 seam=math.pi + body.section_angle(zf))
+                 for zf, up in ((0.0, True), (b, False))]
+        one = _cut_all(one, tools, edge.parameter)
+    except GearError:
+        return None
+
+    def turned(zv: float) -> float:
+        return body.section_angle(min(max(zv, 0.0), b))
+
+    def on_r_in(face) -> bool:
+        x, y, _ = _face_point(face)
+        return abs(math.hypot(x, y) - r_in) < 1e-6
+
+    def on_side(face) -> bool:
+        x, y, zv = _face_point(face)
+        r = math.hypot(x, y)
+        if not r_in - 1e-6 <= r <= rr + 1e-6:
+            return False
+        a = math.atan2(y, x) - turned(zv)
+        return any(abs(math.remainder(a - s, 2 * math.pi)) < 1e-6
+                   for s in (start_angle, end_angle))
+
+    sew = BRepBuilderAPI_Sewing(1e-6)
+    keep = [fc for fc in _faces(one) if not (on_r_in(fc) or on_side(fc))]
+    for k in range(z):
+        trsf = gp_Trsf()
+        trsf.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), k * step)
+        loc = TopLoc_Location(trsf)
+        for fc in keep:
+            sew.Add(fc.Moved(loc))
+    for fc in _faces(core):
+        if not on_r_in(fc):
+            sew.Add(fc)
+    sew.Perform()
+    ex = TopExp_Explorer(sew.SewedShape(), TopAbs_SHELL)
+    if not ex.More():
+        return None
+    shell = TopoDS.Shell_s(ex.Current())
+    ex.Next()
+    if ex.More():
+        return None
+    solid = BRepBuilderAPI_MakeSolid(shell)
+    if not solid.IsDone():
+        return None
+    out = solid.Solid()
+    if not BRepCheck_Analyzer(out).IsValid():
+        return None
+    from OCP.BRepClass3d import BRepClass3d_SolidClassifier
+    from OCP.TopAbs import TopAbs_IN
+
+    cls = BRepClass3d_SolidClassifier(out)
+    cls.PerformInfinitePoint(1e-7)
+    if cls.State() == TopAbs_IN:  # inside-out shell
+        out.Reverse()
+    return out
