@@ -47,6 +47,10 @@ CASES = {
                                                   "end_relief_length": 4,
                                                   "helix_correction": 0.01,
                                                   "helix_angle": 10}),
+    # the internal gear's HerringboneGap property (the ring's groove, shapes.herringbone_ring)
+    "internal_herringbone_gap": ("make_internal_gear", {"teeth": 40, "module": 2,
+                                                        "helix_angle": 20, "herringbone": True,
+                                                        "herringbone_gap": 4}),
     "crowned_chamfer": ("make_gear", {"teeth": 20, "module": 2, "crowning": 0.02,
                                       "tooth_chamfer": 0.5}),
     "cycloidal_default": ("make_cycloidal_gear", {}),
@@ -71,6 +75,11 @@ LOFTED_CASES = {
                                                             "helix_angle": 20,
                                                             "herringbone": True,
                                                             "crowning": 0.02}),
+    "internal_herringbone_gap_crowned": ("make_internal_gear", {"teeth": 40, "module": 2,
+                                                                "helix_angle": 20,
+                                                                "herringbone": True,
+                                                                "herringbone_gap": 4,
+                                                                "crowning": 0.02}),
 }
 #: crowned bore: the lofted body with a bore and a DIN 6885-1 keyway cut from it
 HOLE_CASE = ("crowned_bore_keyway", {"teeth": 30, "module": 2, "crowning": 0.02, "bore": 20,
@@ -149,7 +158,7 @@ def _section_integral(g) -> float:
     each toothed block (Simpson, gearcad.lofted_sections; a herringbone half is its own block
     of width (b - gap) / 2, the upper its mirror image), plus a herringbone gap's groove core
     (a disc 0.25 m_n inside the root, tests/test_freecad_features.py); a ring is the rim disc
-    minus the tooth-space volume."""
+    minus the tooth-space volume and a gap's groove (0.25 m_n outside the reference root)."""
     import dataclasses
 
     import numpy as np
@@ -164,8 +173,10 @@ def _section_integral(g) -> float:
         teeth = 2 * expected_volume(dataclasses.replace(spec, face_width=h), h)
     else:
         teeth = expected_volume(spec, b)
-    if spec.internal:
-        return math.pi * spec.rim_outer_diameter() ** 2 / 4 * b - teeth
+    if spec.internal:  # a gap: the groove circle 0.25 m_n outside the reference root
+        groove = spec.reference_root_diameter / 2 + 0.25 * spec.normal_module
+        return (math.pi * spec.rim_outer_diameter() ** 2 / 4 * b - teeth
+                - math.pi * groove**2 * gap)
     core = float(np.min(np.hypot(*spec.outline.sample(0.001).T))) - 0.25 * spec.normal_module
     return teeth + math.pi * core**2 * gap
 

@@ -251,13 +251,17 @@ PART_FEATURES = (
 )
 
 # --- internal gear -------------------------------------------------------------------------------
-INTERNAL_GEAR = tuple(
-    p if p.name != "ProfileShift" else Prop(
+_INTERNAL_TIPS = {
+    "ProfileShift": Prop(
         "ProfileShift", "Float", GROUP_GEAR,
         "Profile shift coefficient x of the ring, ISO 21771 sign: > 0 makes its teeth "
-        "thicker (KHK and SDP write -x).", 0.0, "profile_shift")
-    for p in GEAR if p.name not in ("HerringboneGap",)
-) + (
+        "thicker (KHK and SDP write -x).", 0.0, "profile_shift"),
+    "HerringboneGap": Prop(
+        "HerringboneGap", "Length", GROUP_GEAR,
+        "Axial gap between the herringbone halves (mm): a groove cut into the rim, 0.25 m_n "
+        "outside the root.", 0.0, "herringbone_gap"),
+}
+INTERNAL_GEAR = tuple(_INTERNAL_TIPS.get(p.name, p) for p in GEAR) + (
     Prop("RimDiameter", "Length", GROUP_GEAR,
          "Outside diameter of the ring (mm); 0 = root diameter + 2 x RimThickness.", 0.0,
          "rim_diameter"),
