@@ -68,8 +68,10 @@ def _rack(teeth=12, m=2.0, beta=20.0, hand="right", b=20.0, gap=0.0, **kw):
                         herringbone_gap=gap, **kw)
 
 
-def _rack_expected(teeth, m, beta, b, gap, rack):
-    length = teeth * math.pi * m / math.cos(math.radians(beta))
+def _rack_expected(teeth, m, beta, b, gap, rack, length=None):
+    """(volume, rack length) from exact areas; ``length`` given, or teeth x p_t."""
+    if length is None:
+        length = teeth * math.pi * m / math.cos(math.radians(beta))
     bar = length * (3.0 * m - GROOVE_DEPTH * m)  # default back_height 3 m_n
     return rack.outline.area() * (b - gap) + bar * gap, length
 
@@ -113,6 +115,31 @@ def test_herringbone_rack_solid_volume_and_sections(gap, hand):
         assert sy1 == pytest.approx(root - GROOVE_DEPTH * m, abs=1e-6)
         assert sy0 == pytest.approx(root - 3.0 * m, abs=1e-6)
         assert (sx0, sx1) == (pytest.approx(s, abs=1e-6), pytest.approx(length + s, abs=1e-6))
+
+
+def test_herringbone_rack_of_a_given_length():
+    """A rack of a given length ends in pieces of root line before its end lines: the groove
+    bar still spans the whole length (B-rep and mesh)."""
+    m, beta, b, gap, length = 2.0, 20.0, 20.0, 4.0, 50.0
+    r = gearcad.Rack(length=length, module=m, helix_angle=beta, face_width=b, herringbone=True,
+                     herringbone_gap=gap)
+    assert len(r.outline.closing) == 5  # root line pieces at both ends
+    expected, _ = _rack_expected(None, m, beta, b, gap, r, length)
+    body = gear_body(r)
+    assert check_solid(body.solid, expected) == pytest.approx(expected, rel=VOLUME_REL)
+    s = _shift(b / 2, b, gap, beta, "right")
+    sx0, sy0, sx1, sy1 = _section_bbox(body.solid, b / 2)
+    assert (sx0, sx1) == (pytest.approx(s, abs=1e-6), pytest.approx(length + s, abs=1e-6))
+    assert sy1 == pytest.approx(-1.25 * m - GROOVE_DEPTH * m, abs=1e-6)
+    probe = SectionProbe(body.solid, r.outline, per_segment=2, per_face=3)
+    half = (b - gap) / 2
+    for zz in (half / 2, b - half / 2):
+        assert probe.deviation(zz, 0.0, (_shift(zz, b, gap, beta, "right"), 0.0)) < 1e-3
+    pm = proved_mesh(r)
+    assert pm.proof.passed and pm.proof.genus == 0, pm.proof.defects
+    assert abs(pm.proof.volume - expected) <= pm.proof.volume_bound
+    assert pm.manifold.slice(b / 2).area() == pytest.approx(
+        length * (3.0 - GROOVE_DEPTH) * m, rel=1e-9)
 
 
 def test_herringbone_rack_needs_a_helix_and_room_for_the_groove():
@@ -356,6 +383,8 @@ FC_RACKS = {
                 "herringbone": True},
     "fc_rack_gap_left": {"teeth": 10, "module": 2.5, "helix_angle": 25, "hand": "left",
                          "face_width": 24, "herringbone": True, "herringbone_gap": 4},
+    "fc_rack_length_gap": {"length": 50, "module": 2, "helix_angle": 20, "face_width": 20,
+                           "herringbone": True, "herringbone_gap": 4},
 }
 FC_RINGS = {
     "fc_ring_gap": {"teeth": 48, "module": 1.5, "helix_angle": 20, "face_width": 16,
@@ -391,8 +420,8 @@ def _fc_expected(name):
         kw = FC_RACKS[name]
         part = gearcad.Rack(**kw)
         gap = kw.get("herringbone_gap", 0.0)
-        expected, _ = _rack_expected(kw["teeth"], kw["module"], kw["helix_angle"],
-                                     kw["face_width"], gap, part)
+        expected, _ = _rack_expected(kw.get("teeth"), kw["module"], kw["helix_angle"],
+                                     kw["face_width"], gap, part, kw.get("length"))
         return part, expected
     kw = FC_RINGS[name]
     part = gearcad.Gear(internal=True, **kw)

@@ -24,6 +24,8 @@ class RackFeature(PartProxy):
     def engine_part(self, kwargs: dict) -> Any:
         import gearcad
 
+        if not kwargs.get("teeth") and kwargs.get("length"):
+            kwargs = {**kwargs, "teeth": None}  # Teeth 0: as many as fit in Length
         return gearcad.Rack(**kwargs)
 
     def solid(self, part: Any) -> Any:

@@ -764,16 +764,12 @@ def rack_solid(rack: Any) -> Part.Solid:
     if not gap:
         return check_solid(cut_tip_edges(herringbone_body(lower, b), rack),
                            "the herringbone rack")
-    end = rack.outline.closing[0]  # (x0, root line) -> (x0, back)
-    (x0, y_root), (_, y_back) = end.points([0.0, 1.0])
-    x1 = x0 + float(rack.outline.info["length"])
-    m = spec.normal_module
-    y_groove = y_root - GROOVE_DEPTH * m
-    groove_wall_error("rack's back", gap, y_groove - y_back, m,
-                      f"back_height >= {(GROOVE_DEPTH + 1.0) * m:.4g} mm")
+    from gearcad.rack_groove import rack_groove
+
+    g = rack_groove(rack.outline, spec.normal_module, gap)  # the bar, or GearError
     dx = slide * half
-    corners = [V(x0 + dx, y_back, half), V(x1 + dx, y_back, half), V(x1 + dx, y_groove, half),
-               V(x0 + dx, y_groove, half)]
+    corners = [V(g.x_start + dx, g.y_back, half), V(g.x_end + dx, g.y_back, half),
+               V(g.x_end + dx, g.y_groove, half), V(g.x_start + dx, g.y_groove, half)]
     bar = Part.Face(Part.makePolygon([*corners, corners[0]])).extrude(V(0, 0, gap))
     upper = lower.mirror(V(0, 0, b / 2), V(0, 0, 1))
     body = lower.multiFuse([bar, upper]).removeSplitter()

@@ -349,7 +349,11 @@ def _rack_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
         else:
             lower = _sheared(m3d.CrossSection([loop]).extrude(half), shear)
             pieces = [lower, lower.mirror((0.0, 0.0, 1.0)).translate((0.0, 0.0, b))]
-            groove_y, x0, x1, y_back = _rack_groove(gear)
+            from gearcad.rack_groove import rack_groove
+
+            groove = rack_groove(outline, spec.normal_module, gap)
+            groove_y, y_back = groove.y_groove, groove.y_back
+            x0, x1 = groove.x_start, groove.x_end
             # the bar's corners are the section's own end points (bit for bit where they
             # meet the halves, which are moved by the same shear * half)
             bar = m3d.CrossSection([np.array([[x0, y_back], [x1, y_back], [x1, groove_y],
@@ -363,7 +367,7 @@ def _rack_mesh(gear, tol: float) -> tuple[m3d.Manifold, MeshDesign]:
                 return v
 
             pieces.append(bar.extrude(1.0).warp_batch(snap))
-            volume += (x1 - x0) * (groove_y - y_back) * gap
+            volume += groove.area * gap
             built.append(f"herringbone gap {gap:g}")
             body = m3d.Manifold.batch_boolean(pieces, m3d.OpType.Add).set_tolerance(
                 CLEANUP_TOLERANCE)
@@ -383,24 +387,6 @@ def _sheared(body: m3d.Manifold, shear: float) -> m3d.Manifold:
         return body
     return body.transform(np.array([[1.0, 0.0, shear, 0.0], [0.0, 1.0, 0.0, 0.0],
                                     [0.0, 0.0, 1.0, 0.0]]))
-
-
-def _rack_groove(gear) -> tuple[float, float, float, float]:
-    """(groove line y, x start, x end, back y) of a herringbone rack's groove, mm: the rack's
-    ends and back from its outline's closing lines, the groove GROOVE_DEPTH m_n below the
-    root line; GearError if too little of the back is left (the B-rep backend's rule)."""
-    a, _, _ = gear.outline.closing
-    (x0, y_root), (_, y_back) = a.points([0.0, 1.0])
-    x1 = x0 + float(gear.outline.info["length"])
-    y = y_root - HERRINGBONE_CORE_DEPTH * gear.spec.normal_module
-    wall = y - y_back
-    need = (HERRINGBONE_CORE_DEPTH + 1.0) * gear.spec.normal_module
-    require(wall >= gear.spec.normal_module - 1e-9, "herringbone_gap",
-            gear.features.herringbone_gap,
-            f"the groove ({HERRINGBONE_CORE_DEPTH:g} m_n below the root line) leaves "
-            f"{wall:.4g} mm of the rack's back, less than 1 m_n; use back_height >= "
-            f"{need:.4g} mm")
-    return float(y), float(x0), float(x1), float(y_back)
 
 
 def _reversed_flags(convex: np.ndarray) -> np.ndarray:

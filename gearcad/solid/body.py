@@ -15,13 +15,14 @@ import numpy as np
 from OCP.TopoDS import TopoDS_Solid
 
 from gearcad.errors import GearError, require
+from gearcad.rack_groove import GROOVE_DEPTH, GROOVE_WALL
 from gearcad.solid.features import FeaturePlan, plan_features
 from gearcad.solid.profile import circle_loop, outline_loop
 from gearcad.solid.stack import LoopDef, Zone, build_stack, stack_volume
 
-#: the herringbone groove (the gap between the halves) lies this far (times m_n) inside the
-#: smallest radius of the tooth spaces, so the hob can run out
-GROOVE_DEPTH = 0.25
+# the herringbone groove (the gap between the halves) lies GROOVE_DEPTH m_n past the root
+# (inside the root circle of an external gear, outside an internal gear's, below a rack's
+# root line), so the hob can run out; it leaves GROOVE_WALL m_n of rim or back
 
 
 @dataclass(frozen=True)
@@ -110,47 +111,23 @@ def rack_shear(spec) -> float:
     return math.tan(spec.beta) * (-1.0 if spec.hand == "right" else 1.0)
 
 
-def groove_wall(spec) -> float:
-    """Least material (mm) a herringbone groove must leave to a rack's back or a ring's rim:
-    1 m_n (as a keyway must stay 1 m from the root)."""
-    return float(spec.normal_module)
-
-
-def rack_groove_height(rack, y_root: float, y_back: float) -> float:
-    """y (mm) of the bottom of a herringbone rack's groove: GROOVE_DEPTH m_n below the root
-    line ``y_root``; GearError if it leaves less than :func:`groove_wall` of the bar above
-    its back ``y_back``."""
-    spec = rack.spec
-    m = spec.normal_module
-    y_groove = y_root - GROOVE_DEPTH * m
-    wall = y_groove - y_back
-    if wall < groove_wall(spec) - 1e-9:
-        gap = rack.features.herringbone_gap
-        need = (GROOVE_DEPTH + 1.0) * m
-        raise GearError(f"herringbone_gap={gap:g} mm: the groove ({GROOVE_DEPTH:g} m_n below "
-                        f"the root line) leaves {wall:.4g} mm of the rack's back, less than "
-                        f"1 m_n = {groove_wall(spec):g} mm; use back_height >= {need:.4g} mm",
-                        "herringbone_gap", gap, f"a groove leaving >= {groove_wall(spec):g} mm "
-                        f"of back (back_height >= {need:.4g} mm)")
-    return y_groove
-
-
 def ring_groove_radius(gear, rim_radius: float) -> float:
     """Radius (mm) of an internal herringbone gear's groove: GROOVE_DEPTH m_n outside the
     reference root circle (an internal gear's root is its largest radius); GearError if it
-    leaves less than :func:`groove_wall` of the rim."""
+    leaves less than GROOVE_WALL m_n of the rim."""
     spec = gear.spec
     m = spec.normal_module
     groove_r = spec.reference_root_diameter / 2 + GROOVE_DEPTH * m
-    if rim_radius - groove_r < groove_wall(spec) - 1e-9:
+    wall = GROOVE_WALL * m
+    if rim_radius - groove_r < wall - 1e-9:
         gap = gear.features.herringbone_gap
-        need = 2 * (groove_r + groove_wall(spec))
+        need = 2 * (groove_r + wall)
         raise GearError(f"herringbone_gap={gap:g} mm: the groove (diameter {2 * groove_r:.6g} "
                         f"mm, {GROOVE_DEPTH:g} m_n outside the root) leaves "
-                        f"{rim_radius - groove_r:.4g} mm of rim, less than 1 m_n = "
-                        f"{groove_wall(spec):g} mm; use rim_diameter >= {need:.6g} mm",
-                        "herringbone_gap", gap, f"a groove leaving >= {groove_wall(spec):g} mm "
-                        f"of rim (rim_diameter >= {need:.6g} mm)")
+                        f"{rim_radius - groove_r:.4g} mm of rim, less than {GROOVE_WALL:g} m_n "
+                        f"= {wall:g} mm; use rim_diameter >= {need:.6g} mm",
+                        "herringbone_gap", gap, f"a groove leaving >= {wall:g} mm of rim "
+                        f"(rim_diameter >= {need:.6g} mm)")
     return groove_r
 
 
@@ -179,7 +156,8 @@ def rack_body(rack) -> Body:
     loop = outline_loop(rack.outline, exact_area=signed).counter_clockwise()
     shear = rack_shear(spec)
     if f.herringbone:
-        from gearcad.solid.herringbone_rack import herringbone_rack_solid, rack_ends
+        from gearcad.rack_groove import rack_groove
+        from gearcad.solid.herringbone_rack import herringbone_rack_solid
 
         if not shear:
             raise GearError("herringbone needs a helix angle > 0", "herringbone", True,
@@ -190,14 +168,13 @@ def rack_body(rack) -> Body:
         half = (b - gap) / 2
         zones = [Zone(0.0, half, (("teeth", ()),))]
         volume = abs(signed) * (b - gap)
-        groove_height = 0.0
+        groove = None
         if gap:
-            x0, x1, y_root, y_back = rack_ends(loop)
-            groove_height = rack_groove_height(rack, y_root, y_back)
+            groove = rack_groove(rack.outline, spec.normal_module, gap)
             zones.append(Zone(half, b - half, (("groove", ()),)))
-            volume += (x1 - x0) * (groove_height - y_back) * gap
+            volume += groove.area * gap
         zones.append(Zone(b - half, b, (("teeth", ()),)))
-        solid = herringbone_rack_solid(loop, b, shear, gap, groove_height)
+        solid = herringbone_rack_solid(loop, b, shear, gap, groove)
         return Body(solid, volume, b, tuple(zones), 0.0, FeaturePlan(b))
     shell = ShellBuilder()
     face = shell.plane_face([shell.loop_level(loop, False, 0.0)], [])

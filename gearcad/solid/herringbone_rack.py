@@ -6,7 +6,8 @@ The rack's section slides along x by ``shear`` mm per mm of height in the lower 
 z = b / 2, so the top face lies over the bottom face and the halves meet in a V.
 
 With a gap, the zone z in [h, b - h] is a groove: the section there is the rack's bar cut
-down to ``groove_height`` (below the root line), held at the mid shift ``shear * h``.
+down to the groove line (:mod:`gearcad.rack_groove`, below the root line), held at the mid
+shift ``shear * h``.
 
 Built as a chain of OCC prisms, each swept from the top of the one below, so the stages
 share their faces and edges: the section is split along the groove line into the teeth part
@@ -31,6 +32,7 @@ from OCP.TopExp import TopExp_Explorer
 from OCP.TopoDS import TopoDS, TopoDS_Shape, TopoDS_Shell, TopoDS_Solid
 
 from gearcad.errors import GearError
+from gearcad.rack_groove import RackGroove
 from gearcad.solid.profile import ProfileLoop, line_curve
 from gearcad.solid.sweep import ShellBuilder
 
@@ -44,38 +46,31 @@ def _subshapes(shape: TopoDS_Shape, kind) -> list[TopoDS_Shape]:
     return out
 
 
-def rack_ends(loop: ProfileLoop) -> tuple[float, float, float, float]:
-    """(x_start, x_end, root line y, back y) of a rack loop whose closing curves are the
-    straight end, back and end lines (as :class:`gearcad.Rack` makes them), mm."""
-    if len(loop.closing) != 3 or not all(c.line for c in loop.closing):
-        raise GearError("the rack section must close with two end lines and the back line",
-                        "rack", len(loop.closing), "3 closing lines")
-    a, back, c = loop.closing
-    (x0, y_root), (x0b, y_back) = a.poles
-    (x1b, y_back1), (x1, y_root1) = c.poles
-    if abs(x0 - x0b) > 1e-9 or abs(x1 - x1b) > 1e-9 or abs(y_back - y_back1) > 1e-9 \
-            or abs(y_root - y_root1) > 1e-9 or not y_back < y_root:
-        raise GearError("the rack's ends must be vertical lines from the root line to the back",
-                        "rack", (x0, x1), "vertical ends")
-    return float(x0), float(x1), float(y_root), float(y_back)
-
-
-def _split_base(builder: BRep_Builder, loop: ProfileLoop, groove_height: float
+def _split_base(builder: BRep_Builder, loop: ProfileLoop, groove: RackGroove
                 ) -> tuple[TopoDS_Shape, TopoDS_Shape]:
-    """The section at z = 0 as a shell of the part above ``groove_height`` and the bar
-    below it (faces sharing the groove line); returns (shell, bar face)."""
-    x0, x1, y_root, y_back = rack_ends(loop)
-    yg = groove_height
+    """The section at z = 0 as a shell of the part above the groove line and the bar below
+    it (faces sharing the groove line); returns (shell, bar face). ``loop``'s closing curves
+    are those of the outline (``groove.left`` / ``groove.right``: its end lines)."""
+    closing = loop.closing
+    if len(closing) <= groove.right or not (closing[groove.left].line
+                                            and closing[groove.right].line):
+        raise GearError("the rack's fitted section lost its end lines", "rack",
+                        len(closing), "the outline's closing lines")
+    x0, x1, yg = groove.x_start, groove.x_end, groove.y_groove
+    # the end lines split at the groove line; the groove line joins them
+    teeth_closing = (*closing[:groove.left],
+                     line_curve((x0, groove.y_root), (x0, yg)), line_curve((x0, yg), (x1, yg)),
+                     line_curve((x1, yg), (x1, groove.y_root)), *closing[groove.right + 1:])
     teeth = ProfileLoop(loop.pattern, loop.repeats, loop.step_angle, loop.step_offset,
-                        (line_curve((x0, y_root), (x0, yg)), line_curve((x0, yg), (x1, yg)),
-                         line_curve((x1, yg), (x1, y_root))))
+                        teeth_closing)
     sb = ShellBuilder()
     level = sb.loop_level(teeth, False, 0.0)
     upper = sb.plane_face([level], [], pcurves=False)
-    line = level.edges[-2]  # (x0, yg) -> (x1, yg)
-    v_start, v_end = level.vertices[-2], level.vertices[-1]
-    b0 = BRepBuilderAPI_MakeVertex(gp_Pnt(x0, y_back, 0.0)).Vertex()
-    b1 = BRepBuilderAPI_MakeVertex(gp_Pnt(x1, y_back, 0.0)).Vertex()
+    k = loop.repeats * len(loop.pattern) + groove.left + 1  # the groove line's edge
+    line = level.edges[k]  # (x0, yg) -> (x1, yg)
+    v_start, v_end = level.vertices[k], level.vertices[k + 1]
+    b0 = BRepBuilderAPI_MakeVertex(gp_Pnt(x0, groove.y_back, 0.0)).Vertex()
+    b1 = BRepBuilderAPI_MakeVertex(gp_Pnt(x1, groove.y_back, 0.0)).Vertex()
     wire = BRepBuilderAPI_MakeWire()
     for edge in (BRepBuilderAPI_MakeEdge(v_start, b0).Edge(),
                  BRepBuilderAPI_MakeEdge(b0, b1).Edge(),
@@ -100,15 +95,19 @@ def _prism(base: TopoDS_Shape, vec: gp_Vec) -> BRepPrimAPI_MakePrism:
 
 
 def herringbone_rack_solid(loop: ProfileLoop, face_width: float, shear: float, gap: float,
-                           groove_height: float) -> TopoDS_Solid:
+                           groove: RackGroove | None = None) -> TopoDS_Solid:
     """The double helical rack (see the module notes): ``loop`` its counter-clockwise
-    section at z = 0, ``shear`` the x shift per mm of height of the lower half, ``gap`` the
-    axial groove (mm, 0 for none), ``groove_height`` the groove's bottom line y (mm)."""
+    section at z = 0 (the outline's own closing curves), ``shear`` the x shift per mm of
+    height of the lower half, ``gap`` the axial groove (mm, 0 for none) and ``groove`` its
+    bar (:func:`gearcad.rack_groove.rack_groove`)."""
     builder = BRep_Builder()
     b = face_width
     h = (b - gap) / 2
     if gap:
-        base, bar = _split_base(builder, loop, groove_height)
+        if groove is None:
+            raise GearError("a herringbone rack gap needs its groove", "herringbone_gap", gap,
+                            "a RackGroove")
+        base, bar = _split_base(builder, loop, groove)
     else:
         sb = ShellBuilder()
         base = sb.plane_face([sb.loop_level(loop, False, 0.0)], [], pcurves=False)

@@ -34,7 +34,7 @@ def _rack_case(doc, case):
     if case.get("direct"):  # the shape function alone (its errors name the parameter)
         return common.shape_facts(shapes.rack_solid(gearcad.Rack(**case["kwargs"])))
     obj = GearCAD.make_rack(doc=doc, **case["kwargs"])
-    part = gearcad.Rack(**engine_kwargs(obj, obj.Proxy.PROPS))
+    part = obj.Proxy.engine_part(engine_kwargs(obj, obj.Proxy.PROPS))
     facts = common.shape_facts(obj.Shape)
     facts["state"] = list(obj.State)
     facts["herringbone_props"] = [bool(obj.Herringbone), float(obj.HerringboneGap)]
