@@ -1,7 +1,8 @@
 """End caps of gear meshes triangulated once per pitch (gearcad.mesh.extrude.sector_cap).
 
 Sources of the expected numbers: the triangles of a cap tile the loop exactly, so their
-areas sum to the loop's shoelace area and every loop chord is a triangle edge once; a loop
+areas sum to the loop's shoelace area, every loop chord is a triangle edge once and a simple
+polygon of n corners takes n - 2 triangles (Euler, no vertex added); a loop
 with no rotational symmetry, or one the origin lies outside of, gets no sector caps.
 """
 
@@ -35,15 +36,17 @@ def test_sector_cap_tiles_the_gear_section(teeth):
     loop = sample_pattern(gearcad.Gear(teeth, 2).outline, 0.005).loop()
     tris = sector_cap(loop)
     assert tris is not None
-    points = np.vstack([loop, [[0.0, 0.0]]])  # index -1: the centre
-    areas = _areas(points, tris)
+    areas = _areas(loop, tris)
     assert np.all(areas > 0)
     assert areas.sum() == pytest.approx(_shoelace(loop), rel=1e-12)
     # every chord of the loop is an edge of exactly one cap triangle, in the loop's direction
     n = len(loop)
-    edges = {(int(a) % (n + 1), int(b) % (n + 1)) for t in tris
-             for a, b in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0]))}
-    assert all((i, (i + 1) % n) in edges for i in range(n))
+    edges = [(int(a), int(b)) for t in tris for a, b in ((t[0], t[1]), (t[1], t[2]),
+                                                         (t[2], t[0]))]
+    assert all((i, (i + 1) % n) in set(edges) for i in range(n))
+    # inside, every edge is used once each way (the pieces share their closing chords)
+    assert len(edges) == len(set(edges))
+    assert len(tris) == n - 2  # a simple polygon of n corners, no vertex added
 
 
 def test_no_sector_cap_without_symmetry_or_centre():

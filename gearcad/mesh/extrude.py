@@ -102,9 +102,8 @@ def twisted_prism(loop: np.ndarray, convex: np.ndarray, levels: Sequence[float],
         base += 2 * m
     sector = None if fixed else sector_cap(loop)
     if sector is not None:  # one pitch triangulated, laid down by the loop's symmetry
-        blocks.append(np.array([[0.0, 0.0, levels[0]], [0.0, 0.0, levels[-1]]]))
-        bottom = np.where(sector < 0, base, sector)[:, ::-1]
-        top = np.where(sector < 0, base + 1, sector + (k_count - 1) * n)
+        bottom = sector[:, ::-1]
+        top = sector + (k_count - 1) * n
         verts = np.vstack(blocks)
     else:
         verts = np.vstack(blocks)
@@ -146,14 +145,15 @@ def _segments_cross(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) 
 
 
 def sector_cap(loop: np.ndarray) -> np.ndarray | None:
-    """Triangles (T, 3) of the region inside a counter-clockwise ``loop`` that is z rotated
-    copies of one pitch (:func:`_symmetry`): the sector (origin, pitch points, first point of
-    the next pitch) is triangulated once and turned; index -1 stands for the origin. None
-    when the loop has no such symmetry, does not wind once round the origin, or the ray from
-    the origin to the first point meets another chord (then the sectors would overlap)."""
+    """Triangles (T, 3), indices into a counter-clockwise ``loop`` that is z rotated copies
+    of one pitch (:func:`_symmetry`), of the region inside it: each pitch from its point
+    nearest the centre to the next pitch's one, closed by the chord between them, is
+    triangulated once and turned; the z-gon of those chords is triangulated on its own. None
+    when the loop has no such symmetry, does not wind once round the origin, or a closing
+    chord meets the loop (then the pieces would overlap)."""
     n = len(loop)
     z = _symmetry(loop)
-    if z < 2:
+    if z < 3:
         return None
     m = n // z
     ang = np.arctan2(loop[:, 1], loop[:, 0])
@@ -161,23 +161,26 @@ def sector_cap(loop: np.ndarray) -> np.ndarray | None:
     turn = (turn + math.pi) % (2.0 * math.pi) - math.pi
     if abs(z * float(turn.sum()) - 2.0 * math.pi) > 1e-6:
         return None  # not once counter-clockwise round the origin
-    origin = np.zeros(2)
-    c, d = loop, np.roll(loop, -1, axis=0)
-    hits = _segments_cross(origin, loop[0], c, d)
-    hits[0] = hits[-1] = False  # the two chords at loop[0] meet the ray at its end
-    if hits.any() or float(np.hypot(*loop[0])) <= 0.0:
+    i0 = int(np.argmin(np.hypot(*loop[:m].T)))
+    a, b = loop[i0], loop[(i0 + m) % n]
+    hits = _segments_cross(a, b, loop, np.roll(loop, -1, axis=0))
+    hits[[(i0 - 1) % n, i0, (i0 + m - 1) % n, (i0 + m) % n]] = False  # chords at a and b
+    if hits.any():
         return None
-    poly = np.vstack([origin, loop[: m + 1]])
-    tri = np.asarray(m3d.triangulate([poly]), dtype=np.int64)
-    if len(tri) != m:  # a simple polygon of m + 2 corners has m triangles
+    idx = (i0 + np.arange(m + 1)) % n
+    pitch = np.asarray(m3d.triangulate([loop[idx]]), dtype=np.int64)
+    corners = (i0 + m * np.arange(z)) % n
+    centre = np.asarray(m3d.triangulate([loop[corners]]), dtype=np.int64)
+    if len(pitch) != m - 1 or len(centre) != z - 2:  # simple polygons: corners - 2 triangles
         return None
-    p = poly[tri]
-    area2 = ((p[:, 1, 0] - p[:, 0, 0]) * (p[:, 2, 1] - p[:, 0, 1])
-             - (p[:, 1, 1] - p[:, 0, 1]) * (p[:, 2, 0] - p[:, 0, 0]))
-    if not np.all(area2 > 0):
-        return None
-    idx = tri - 1  # -1: the origin; 0..m: pitch points (m: the next pitch's first)
-    out = [np.where(idx < 0, -1, (idx + k * m) % n) for k in range(z)]
+    for poly, tri in ((loop[idx], pitch), (loop[corners], centre)):
+        q = poly[tri]
+        area2 = ((q[:, 1, 0] - q[:, 0, 0]) * (q[:, 2, 1] - q[:, 0, 1])
+                 - (q[:, 1, 1] - q[:, 0, 1]) * (q[:, 2, 0] - q[:, 0, 0]))
+        if not np.all(area2 > 0):
+            return None
+    out = [(idx[pitch] + k * m) % n for k in range(z)]
+    out.append(corners[centre])
     return np.vstack(out)
 
 
