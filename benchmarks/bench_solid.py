@@ -15,9 +15,9 @@ m_n=2 beta=20 b=20, internal z=60 m=1 b=10 with its rim. For each:
   exact outline turned by the helix (both ways, gearcad.solid.measure).
 
 ``--tip-edges`` adds the chamfer / round on the tip edges (gearcad.solid.tip_cutters): the
-boolean alone, as built now (cone crossing the end face, both rings in one parallel cut) and
-as before (the session-2 ring whose cone ended on the end face, two cuts in turn), and the
-whole checked solid.
+cut as built now (one tooth cut, laid down on the others), the whole-body boolean (the
+fallback: cone crossing the end face, both rings in one parallel cut), the session-2 cut (a
+ring whose cone ended on the end face, two cuts in turn), and the whole checked solid.
 
 The machine may be shared: wall-clock medians include waiting for the CPU, the CPU-time
 median does not.
@@ -93,7 +93,8 @@ def _legacy_chamfer_cut(shape, tip: float, size: float, b: float):
 
 
 def tip_edge_rows(n: int) -> list:
-    """(label, new cut, legacy cut or None, checked solid) timings of TIP_EDGE_CASES."""
+    """(label, cut (one tooth laid down), whole-body cut, legacy cut or None, checked solid)
+    timings of TIP_EDGE_CASES."""
     from gearcad.solid.tip_cutters import cut_tip_edges
     from gearcad.tip_edges import tip_extreme
 
@@ -102,7 +103,8 @@ def tip_edge_rows(n: int) -> list:
         g = gearcad.Gear(**kw)
         body = gear_body(g)
         b = body.face_width
-        new = timed(lambda g=g, body=body, b=b: cut_tip_edges(body.solid, g, b), n)
+        new = timed(lambda g=g, body=body, b=b: cut_tip_edges(body.solid, g, b, body=body), n)
+        whole = timed(lambda g=g, body=body, b=b: cut_tip_edges(body.solid, g, b), n)
         legacy = None
         if kw.get("tooth_chamfer"):
             tip = tip_extreme(g.outline)
@@ -110,7 +112,7 @@ def tip_edge_rows(n: int) -> list:
             legacy = timed(lambda body=body, tip=tip, b=b, c=c: _legacy_chamfer_cut(
                 body.solid, tip, c, b), n)
         checked = timed(lambda g=g: checked_solid(g), n)
-        rows.append((label, new, legacy, checked))
+        rows.append((label, new, whole, legacy, checked))
     return rows
 
 
@@ -153,11 +155,12 @@ def main() -> None:
     if args.tip_edges:
         k = max(3, n // 5)
         print(f"\ntip edges, {k} runs: median wall / median CPU (fastest CPU), s\n")
-        print("| case | cut now | cut before (session 2) | checked solid now |")
-        print("|---|---|---|---|")
-        for label, new, legacy, checked in tip_edge_rows(k):
+        print("| case | cut: one tooth, laid down | cut: whole body | cut before (session 2) "
+              "| checked solid |")
+        print("|---|---|---|---|---|")
+        for label, new, whole, legacy, checked in tip_edge_rows(k):
             cells = [f"{x[0]:.3f} / {x[1]:.3f} ({x[2]:.3f})" if x else "-"
-                     for x in (new, legacy, checked)]
+                     for x in (new, whole, legacy, checked)]
             print(f"| {label} | " + " | ".join(cells) + " |")
 
 
