@@ -19,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gearcad.errors import GearError
+
 #: intervals (even) of the composite Simpson rule per smooth zone of the volume integral
 SIMPSON_PER_ZONE = 64
 
@@ -88,7 +90,12 @@ def lead_blocks(gear) -> LeadBlocks:
         return LeadBlocks(spec, b, False, 0.0, b)
     gap = float(f.herringbone_gap or 0.0)
     half = (b - gap) / 2
-    return LeadBlocks(dataclasses.replace(spec, face_width=half), half, True, gap, b)
+    try:
+        half_spec = dataclasses.replace(spec, face_width=half)
+    except GearError as e:
+        raise GearError(f"each herringbone half ((b - gap) / 2 = {half:g} mm wide) is modified "
+                        f"over its own width: {e}", e.parameter, e.value, e.limit) from e
+    return LeadBlocks(half_spec, half, True, gap, b)
 
 
 def outline_at_height(gear, z: float, blocks: LeadBlocks | None = None):
