@@ -285,3 +285,23 @@ def test_internal_herringbone_gap_end_relief_mesh():
     pm = proved_mesh(g, 0.005)
     assert pm.proof.passed, pm.proof.defects
     assert pm.proof.genus == 1
+
+
+def test_crowned_herringbone_pair_sweep():
+    from gearcad.mesh.interference import check_pair
+
+    def pair(crowning):
+        kw = dict(face_width=16.0, herringbone=True, herringbone_gap=2.0,
+                  thickness_allowance=0.05, crowning=crowning)
+        return check_pair(gearcad.Gear(17, 2, helix_angle=20.0, **kw),
+                          gearcad.Gear(31, 2, helix_angle=20.0, hand="left", **kw), steps=6)
+
+    res = pair(0.01)
+    assert res.passed, res.failures
+    assert res.method == "meshes"
+    # two normal allowances of 0.05 mm: 0.1 / cos(beta) transverse on the working circle
+    # (to within the working pressure angle's share, a few um here)
+    assert res.designed_backlash == pytest.approx(0.1 / math.cos(math.radians(20.0)),
+                                                  abs=5 * UM)
+    assert res.min_backlash >= res.designed_backlash - 2 * UM
+    assert res.max_interference_volume <= pair(0.0).max_interference_volume + 1e-9
