@@ -409,7 +409,7 @@ def freecad_made(tmp_path_factory) -> dict:
     racks += [{"name": n, "kwargs": kw, "direct": True}
               for n, (kw, kind) in FC_ERRORS.items() if kind == "rack"]
     rings = [{"name": n, "kwargs": kw} for n, kw in FC_RINGS.items()]
-    rings += [{"name": n, "kwargs": kw} for n, (kw, kind) in FC_ERRORS.items()
+    rings += [{"name": n, "kwargs": kw, "direct": True} for n, (kw, kind) in FC_ERRORS.items()
               if kind == "ring"]
     return run_freecadcmd("herringbone_rack_internal.py", tmp,
                           {"racks": racks, "rings": rings})["cases"]

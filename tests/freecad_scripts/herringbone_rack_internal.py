@@ -1,5 +1,5 @@
 """Inside freecadcmd: herringbone racks (GearCAD::Rack features, with and without a gap) and
-internal herringbone gears with a gap (``shapes.internal_gear_solid``), their shape facts and
+internal herringbone gears with a gap (GearCAD::InternalGear features), their shape facts and
 sections against the exact outline moved as the teeth go.
 
 Job: {"racks": [{"name", "kwargs"}], "rings": [{"name", "kwargs"}]}. Section heights: the
@@ -50,16 +50,21 @@ def _rack_case(doc, case):
     return facts
 
 
-def _ring_case(case):
-    import Part  # noqa: F401
+def _ring_case(doc, case):
+    import GearCAD
     from GearCAD import shapes
 
     import gearcad
 
     g = gearcad.Gear(internal=True, **case["kwargs"])
-    solid = shapes.internal_gear_solid(g)
+    if case.get("direct"):  # the shape function alone (its errors name the parameter)
+        solid = shapes.internal_gear_solid(g)
+        state = ["Up-to-date"]
+    else:  # the GearCAD::InternalGear feature with its HerringboneGap property
+        obj = GearCAD.make_internal_gear(doc=doc, **case["kwargs"])
+        solid, state = obj.Shape, list(obj.State)
     facts = common.shape_facts(solid)
-    facts["state"] = ["Up-to-date"]
+    facts["state"] = state
     heights, along = _halves(g)
     secs = [common.section_at(solid, z) for z in heights]
     facts["section_deviation"] = [
@@ -82,7 +87,7 @@ def main(job: dict) -> dict:
         for case in cases:
             t0 = time.perf_counter()
             try:
-                facts = _rack_case(doc, case) if kind == "rack" else _ring_case(case)
+                facts = _rack_case(doc, case) if kind == "rack" else _ring_case(doc, case)
             except Exception:
                 results[case["name"]] = {"error": traceback.format_exc()}
                 continue
