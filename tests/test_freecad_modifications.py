@@ -20,6 +20,7 @@ import pytest
 
 import gearcad
 from gearcad.cycloidal import CycloidalGear, CycloidalPair
+from gearcad.features import PartFeatures
 from tests.freecad_scripts import run_freecadcmd
 
 pytestmark = pytest.mark.timeout(900)
@@ -57,6 +58,12 @@ CASES = {
     "cycloidal_wheel_helical_bore": ("make_cycloidal_gear", {"teeth": 40, "module": 0.8,
                                                              "mate_teeth": 10,
                                                              "helix_angle": 8, "bore": 4}),
+    "cycloidal_herringbone_gap": ("make_cycloidal_gear", {"teeth": 30, "module": 1.0,
+                                                          "helix_angle": 10,
+                                                          "herringbone": True,
+                                                          "herringbone_gap": 1}),
+    "cycloidal_chamfer": ("make_cycloidal_gear", {"teeth": 30, "module": 1.0,
+                                                  "tooth_chamfer": 0.2}),
     "cycloidal_pinion_custom": ("make_cycloidal_gear", {"teeth": 12, "module": 1.0,
                                                         "mate_teeth": 72, "tip_form": "round",
                                                         "face_width": 4}),
@@ -345,5 +352,14 @@ def test_property_keys_are_python_api_keywords(run):
                                                         "helix_correction")}
     assert set(keys["modifications"]) == wanted
     assert set(keys["internal_modifications"]) == wanted
+    # part features: keyway is set by hand (Keyway + KeywayWidth/Depth); rim_diameter is
+    # the ring's (internal gears)
+    features = set(PartFeatures.__dataclass_fields__) - {"keyway", "rim_diameter"}
     cyc = set(inspect.signature(CycloidalGear).parameters) - {"features", "internal"}
-    assert cyc <= set(keys["cycloidal"]), cyc - set(keys["cycloidal"])
+    assert cyc | features <= set(keys["cycloidal"]), cyc | features - set(keys["cycloidal"])
+    # every gearcad.Gear keyword (tooth_system, diametral_pitch, internal and the KHK shift
+    # are set by hand: the ToothSystem list, the make_* functions; rims: internal gears)
+    gear = (set(inspect.signature(gearcad.Gear).parameters) | features) - {
+        "features", "tooth_system", "internal", "profile_shift_khk", "rim_diameter",
+        "rim_thickness"}
+    assert gear <= set(keys["external"]), gear - set(keys["external"])

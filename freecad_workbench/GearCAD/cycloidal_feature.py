@@ -80,7 +80,12 @@ AUTO = {"mate_teeth", "role", "addendum_rolling_diameter", "dedendum_rolling_dia
         "tip_form", "tip_radius_coefficient", "bore", "d_flat", "hex_bore", "hub_diameter",
         "set_screw", "web_thickness", "web_rim_diameter"}
 
-CYCLOIDAL_PROPS = CYCLOIDAL + FORM + props.PART_FEATURES
+#: herringbone and tip edges, as on the involute gear (the same properties)
+CYCLOIDAL_MODS = tuple(p for p in props.GEAR + props.MODIFICATIONS
+                       if p.name in ("Herringbone", "HerringboneGap", "ToothChamfer",
+                                     "ToothRound"))
+
+CYCLOIDAL_PROPS = CYCLOIDAL + FORM + CYCLOIDAL_MODS + props.PART_FEATURES
 
 CYCLOIDAL_DATA = (
     ("pitch_diameter", "PitchDiameter", "Length", "Pitch diameter d = z m_t."),

@@ -42,14 +42,15 @@ def main(job: dict) -> dict:
     import GearCAD
     from GearCAD import props
     from GearCAD.cycloidal_feature import CYCLOIDAL_PROPS
-    from GearCAD.gear_feature import EXTERNAL_PROPS, INTERNAL_PROPS
+    from GearCAD.gear_feature import EXTERNAL_PROPS, INTERNAL_PROPS, TOOL_KEYWORDS
 
     mods = {p.name for p in props.PROFILE_MODIFICATIONS + props.LEAD_MODIFICATIONS}
     start = time.perf_counter()
     out: dict = {"start": start, "cases": {}, "keys": {
         "modifications": [p.key for p in EXTERNAL_PROPS if p.name in mods],
         "internal_modifications": [p.key for p in INTERNAL_PROPS if p.name in mods],
-        "cycloidal": [p.key for p in CYCLOIDAL_PROPS if p.key]}}
+        "cycloidal": [p.key for p in CYCLOIDAL_PROPS if p.key],
+        "external": [p.key for p in EXTERNAL_PROPS if p.key] + sorted(TOOL_KEYWORDS)}}
     doc = App.newDocument("Mods")
     for case in job["cases"]:
         obj = getattr(GearCAD, case["maker"])(doc=doc, name=case["name"], **case["kwargs"])
