@@ -6,13 +6,13 @@ volume it removes comes from :func:`gearcad.tip_edges.removed_volume` (quadratur
 outline), so the checked volume stays independent of the boolean.
 
 Speed (benchmarks/bench_solid.py --tip-edges): OCC's boolean costs about the same for every
-cone/torus-flank pair, so an external gear's tooth is cut once and laid down on the others
+cone/torus-flank pair, so one tooth is cut once and laid down on the others
 (:func:`sector_cut`: the body rebuilt as a core with the section features and z sewn copies
-of one tooth's sector; the volume check then runs on the result as always). Otherwise (internal
-gears, a herringbone gap, features reaching the root, a body already cut) the whole body is cut,
-with the cone crossing the end face transversally (it continues ``margin`` below it) and both
-rings in one parallel boolean (on a z=20 m=2 spur gear 1.7 s -> 0.7-1.2 s, before the sector
-cut).
+of one tooth's sector, external and internal gears; the volume check then runs on the result
+as always). Otherwise (racks, a herringbone gap, features reaching the root, a body already
+cut) the whole body is cut, with the cone crossing the end face transversally (it continues
+``margin`` below it) and both rings in one parallel boolean (on a z=20 m=2 spur gear 1.7 s ->
+0.7-1.2 s).
 
 Callable on their own (e.g. for lofted solids): :func:`tip_edge_cutter` (kind, size, tip
 radius, end face, internal) and :func:`cut_tip_edges`.
@@ -134,7 +134,7 @@ def cut_tip_edges(shape: TopoDS_Shape, gear, face_width: float,
         x0, x1 = float(np.min(x)) - slide - 1.0, float(np.max(x)) + slide + 1.0
         tools = [rack_tip_edge_cutter(edge, tip, z, up, x0, x1, margin) for z, up in faces]
     else:
-        if (body is not None and faces == ((0.0, True), (face_width, False)) and not internal
+        if (body is not None and faces == ((0.0, True), (face_width, False))
                 and shape.IsSame(body.solid)):
             cut = sector_cut(gear, body, edge, tip, margin)
             if cut is not None:
@@ -174,10 +174,11 @@ def _face_point(face) -> tuple[float, float, float]:
 def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_Shape | None:
     """The chamfer/round cut on ONE tooth and laid down on the others: the body is rebuilt as
     a core (the stack's features inside radius r_in = r_f - 0.5 m_n, its outer loop z arcs
-    turning with the teeth) and z copies of one tooth's sector (r_in to the outline, between
-    the middles of the two root arcs), the sector cut by the rings, all faces but the shared
-    ones sewn into one solid. None when the gear does not suit (herringbone gap, features
-    reaching r_in, no root arc to split, or the sewing fails): the caller cuts the whole body.
+    turning with the teeth; an internal gear's rim outside r_in = r_f + 0.5 m_n) and z copies
+    of one tooth's sector (r_in to the outline, between the middles of the two root arcs),
+    the sector cut by the rings, all faces but the shared ones sewn into one solid. None when
+    the gear does not suit (herringbone gap, features reaching r_in, a thin rim, no root arc
+    to split, or an invalid cut or sewing): the caller cuts the whole body.
     """
     import numpy as np
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeSolid, BRepBuilderAPI_Sewing
@@ -188,17 +189,28 @@ def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_S
     from OCP.TopLoc import TopLoc_Location
     from OCP.TopoDS import TopoDS
 
-    from gearcad.solid.profile import ProfileCurve, ProfileLoop, arc_curve, line_curve, outline_loop
+    from gearcad.solid.profile import (
+        ProfileCurve,
+        ProfileLoop,
+        arc_curve,
+        circle_loop,
+        line_curve,
+        outline_loop,
+    )
     from gearcad.solid.stack import LoopDef, Zone, build_stack
 
     spec, f = gear.spec, gear.features
-    if getattr(spec, "internal", False) or (f.herringbone and f.herringbone_gap):
+    internal = bool(getattr(spec, "internal", False))
+    if f.herringbone and f.herringbone_gap:
         return None
     z = gear.outline.repeats
     m = spec.normal_module
     r_f = spec.reference_root_diameter / 2
-    r_in = r_f - 0.5 * m
+    # r_in: where the sectors meet the core (inside the root; an internal gear's outside it)
+    r_in = r_f + 0.5 * m if internal else r_f - 0.5 * m
     plan = body.plan
+    if internal and r_in > float(spec.rim_outer_diameter()) / 2 - 0.25 * m:
+        return None
     for loop in plan.loops.values():
         pts = np.vstack([c.sample(8) for c in loop.curves])
         if np.max(np.hypot(pts[:, 0], pts[:, 1])) > r_in - 0.1 * m:
@@ -224,12 +236,20 @@ def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_S
     p_start = (rr * math.cos(start_angle), rr * math.sin(start_angle))
     q_end = (r_in * math.cos(end_angle), r_in * math.sin(end_angle))
     q_start = (r_in * math.cos(start_angle), r_in * math.sin(start_angle))
-    sector = ProfileLoop(tuple(before + after + [line_curve(p_end, q_end),
-                                                 arc_curve(r_in, end_angle, start_angle),
-                                                 line_curve(q_start, p_start)]))
+    if internal:  # material outside the tooth boundary: out along r_in, back along the teeth
+        sector = ProfileLoop(tuple([arc_curve(r_in, start_angle, end_angle),
+                                    line_curve(q_end, p_end)]
+                                   + [c.reversed() for c in reversed(before + after)]
+                                   + [line_curve(p_start, q_start)]))
+    else:
+        sector = ProfileLoop(tuple(before + after + [line_curve(p_end, q_end),
+                                                     arc_curve(r_in, end_angle, start_angle),
+                                                     line_curve(q_start, p_start)]))
     arcs = ProfileLoop((arc_curve(r_in, start_angle, end_angle),), z, step)
     rate = body.twist_rate
-    form = (lambda lp: lp.for_sweep()) if rate else (lambda lp: lp)
+    # for_sweep: clockwise arcs (an internal sector's root arcs) as rational B-splines; the
+    # straight prism of a spur ring's sector came out unorientable with them as circles
+    form = (lambda lp: lp.for_sweep()) if rate or internal else (lambda lp: lp)
     toothed = [zn for zn in body.zones if "teeth" in zn.keys()]
     sector_zones = [Zone(zn.z0, zn.z1, (("sector", ()),), zn.rate, zn.angle0) for zn in toothed]
     for a, b in zip(sector_zones, sector_zones[1:], strict=False):
@@ -237,11 +257,15 @@ def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_S
             return None
     core_loops = {"teeth": LoopDef(form(arcs), twists=True)}
     core_loops.update({k: LoopDef(v) for k, v in plan.loops.items()})
+    if internal:
+        from gearcad.solid.body import rim_diameter
+
+        core_loops["rim"] = LoopDef(circle_loop(rim_diameter(gear) / 2))
     try:
         one = build_stack({"sector": LoopDef(form(sector), twists=True)}, sector_zones)
         core = build_stack(core_loops, list(body.zones))
         b = body.face_width
-        tools = [tip_edge_cutter(edge, tip, zf, up, False, margin,
+        tools = [tip_edge_cutter(edge, tip, zf, up, internal, margin,
                                  seam=math.pi + body.section_angle(zf))
                  for zf, up in ((0.0, True), (b, False))]
         one = _cut_all(one, tools, edge.parameter)
@@ -258,7 +282,7 @@ def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_S
     def on_side(face) -> bool:
         x, y, zv = _face_point(face)
         r = math.hypot(x, y)
-        if not r_in - 1e-6 <= r <= rr + 1e-6:
+        if not min(r_in, rr) - 1e-6 <= r <= max(r_in, rr) + 1e-6:
             return False
         a = math.atan2(y, x) - turned(zv)
         return any(abs(math.remainder(a - s, 2 * math.pi)) < 1e-6
