@@ -66,6 +66,8 @@ TIP_EDGE_CASES = (
                                           tooth_round=0.5)),
     ("helical z=30 m_n=2 beta=20 b=20, round 0.5", dict(teeth=30, module=2, helix_angle=20,
                                                         face_width=20, tooth_round=0.5)),
+    ("internal z=60 m=1 b=10 (rim), round 0.4", dict(teeth=60, module=1, internal=True,
+                                                     face_width=10, tooth_round=0.4)),
 )
 
 
@@ -104,7 +106,9 @@ def tip_edge_rows(n: int) -> list:
         body = gear_body(g)
         b = body.face_width
         new = timed(lambda g=g, body=body, b=b: cut_tip_edges(body.solid, g, b, body=body), n)
-        whole = timed(lambda g=g, body=body, b=b: cut_tip_edges(body.solid, g, b), n)
+        # the whole-body boolean takes tens of seconds on a ring: timed once there
+        whole = timed(lambda g=g, body=body, b=b: cut_tip_edges(body.solid, g, b),
+                      1 if g.spec.internal else n)
         legacy = None
         if kw.get("tooth_chamfer"):
             tip = tip_extreme(g.outline)

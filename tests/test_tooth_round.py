@@ -350,3 +350,19 @@ def test_one_tooth_cut_laid_down_equals_the_whole_cut(kw):
         whole, _ = cut_tip_edges(body.solid, g, kw["face_width"])
         assert solid_volume(whole) == pytest.approx(solid_volume(fast), rel=REL)
     assert solid_volume(checked_solid(g)) > 0  # the public path (with the set screws)
+
+
+def test_printing_bottom_chamfer_replaces_the_bottom_round():
+    """The printing preset's bottom chamfer (elephant's foot) takes the bottom face; the top
+    keeps the round. Removed: one round end + one chamfer end (independent integration)."""
+    from gearcad.mesh.build import build_gear_mesh
+
+    g = gearcad.Gear(teeth=14, module=1.0, face_width=5.0, tooth_round=0.3)
+    man, design = build_gear_mesh(g, bottom_chamfer=0.2)
+    assert "round 0.3 top" in design.features and "chamfer 0.2 bottom" in design.features
+    assert not any(f.startswith("round 0.3 bottom") for f in design.features)
+    tip = g.spec.reference_tip_diameter / 2
+    exact = (g.outline.area() * 5.0 - removed_per_end(g.outline, tip, 0.3, "round")
+             - removed_per_end(g.outline, tip, 0.2, "chamfer"))
+    assert design.volume == pytest.approx(exact, rel=1e-6)
+    assert man.volume() == pytest.approx(exact, rel=2e-3)  # chords within 5 um
