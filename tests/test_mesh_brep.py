@@ -55,3 +55,28 @@ def test_tessellated_solid_with_features(features, holes):
     assert proof.genus == holes  # counted by hand from the part
     ours = proved_mesh(g, 0.005).proof
     assert abs(ours.volume - proof.volume) <= ours.volume_bound + proof.volume_bound
+
+
+@pytest.mark.parametrize("kwargs", [
+    dict(teeth=60, module=1, internal=True),
+    dict(teeth=40, module=2, internal=True, helix_angle=20, herringbone=True,
+         herringbone_gap=4),
+    dict(teeth=20, module=2, helix_angle=15, face_width=20),
+])
+def test_tessellated_rings_and_wide_helicals(kwargs):
+    """A ring is one through hole (genus 1, counted by hand); a 20 mm wide helical gear's
+    mesh stays within the absolute 5 um deflection (build123d's relative deflection let its
+    volume stray beyond the bound)."""
+    g = gearcad.Gear(**kwargs)
+    proof, _, _ = brep_mesh_proof(g, 0.005)
+    assert proof.passed, proof.defects
+    assert proof.genus == (1 if kwargs.get("internal") else 0)
+    ours = proved_mesh(g, 0.005).proof
+    assert abs(ours.volume - proof.volume) <= ours.volume_bound + proof.volume_bound
+
+
+def test_tessellated_rack():
+    r = gearcad.Rack(teeth=12, module=2, helix_angle=10, face_width=15)
+    proof, _, _ = brep_mesh_proof(r, 0.005)
+    assert proof.passed, proof.defects
+    assert proof.genus == 0
