@@ -106,7 +106,15 @@ class ProfileCurve:
 
     def area_integral(self) -> float:
         """0.5 * integral of (x dy - y dx) along the curve, mm^2 (exact for arcs; Gauss on
-        each polynomial span otherwise, exact for the polynomial integrand)."""
+        each polynomial span otherwise, exact for the polynomial integrand); computed once."""
+        cached = self.__dict__.get("_area_integral")
+        if cached is not None:
+            return cached
+        value = self._integrate_area()
+        object.__setattr__(self, "_area_integral", value)
+        return value
+
+    def _integrate_area(self) -> float:
         if self.circle is not None:
             cx, cy, r, a0, a1 = self.circle
             return 0.5 * (r * r * (a1 - a0) + r * cx * (math.sin(a1) - math.sin(a0))
@@ -324,7 +332,14 @@ def _convert(seg: Segment, tol: float, shared: dict | None = None
         (base_curve, dev) = shared[key][1]
         moved = ProfileCurve(base_curve.poles @ seg.matrix.T + np.asarray(seg.offset),
                              base_curve.knots, base_curve.multiplicities, base_curve.degree)
-        return (moved.reversed() if seg.reverse else moved), dev
+        out = moved.reversed() if seg.reverse else moved
+        m = np.asarray(seg.matrix, dtype=float)
+        if not np.any(seg.offset) and np.allclose(m @ m.T, np.eye(2), rtol=0, atol=1e-14):
+            # turned (det 1) or mirrored (det -1) about the origin: x dy - y dx keeps its
+            # size, its sign follows det and the direction of travel
+            sign = (1.0 if np.linalg.det(m) > 0 else -1.0) * (-1.0 if seg.reverse else 1.0)
+            object.__setattr__(out, "_area_integral", sign * base_curve.area_integral())
+        return out, dev
     fit = fit_segment(seg, tol)
     if fit.max_deviation > tol:
         raise GearError(f"B-spline fit of a {seg.kind} segment deviates {fit.max_deviation:.3g} "
