@@ -10,6 +10,7 @@ from __future__ import annotations
 from functools import cached_property
 from typing import Any
 
+from gearcad.errors import GearError
 from gearcad.features import PartFeatures
 from gearcad.geometry.outline import Outline
 from gearcad.geometry.tooth_system import ToothSystem
@@ -103,8 +104,24 @@ class Gear(PartAPI):
         return g
 
     def outline_at(self, z: float) -> Outline:
-        """Transverse outline at height ``z`` (mm, 0 = mid-face) with lead modifications."""
-        return self.spec.outline_at(z)
+        """Transverse outline at height ``z`` (mm, 0 = mid-face) with lead modifications, in
+        the section's own orientation (the helix twist not applied). A herringbone's halves
+        are each modified over their own width (b - gap) / 2, the upper half mirrored, as the
+        solids and meshes build them; a height inside the gap is a GearError (no teeth)."""
+        if not (self.features.herringbone and self.spec.has_lead_modification):
+            return self.spec.outline_at(z)
+        from gearcad.lofted_sections import outline_at_height
+
+        half = self.spec.face_width / 2
+        gap = float(self.features.herringbone_gap or 0.0)
+        if not -half - 1e-9 <= z <= half + 1e-9:
+            raise GearError(f"at_z={z:g} mm is outside the face width (-{half:g} .. {half:g})",
+                            "at_z", z, f"within +-{half:g} mm")
+        outline = outline_at_height(self, z)
+        if outline is None:
+            raise GearError(f"at_z={z:g} mm lies in the herringbone gap (|z| < {gap / 2:g} mm):"
+                            " no teeth there", "at_z", z, f"|z| >= {gap / 2:g} mm")
+        return outline
 
     @cached_property
     def data(self) -> dict[str, Any]:

@@ -98,3 +98,29 @@ def test_internal_crowning_thins_the_ring_teeth():
     d = s.base_diameter / 2 * (_flank_angle(mid, r, 1) - _flank_angle(end, r, 1))
     assert d == pytest.approx(0.01, abs=2e-7)
     assert flank_point_at_radius(s.flank, r) is not None
+
+
+@pytest.mark.parametrize("gap", [0.0, 4.0])
+def test_herringbone_halves_are_crowned_over_their_own_width(gap):
+    """Each half of a double helical gear is a helical gear of width (b - gap) / 2: C_beta at
+    both of its ends, none at its middle (parabolic crowning, ISO 21771 C_beta), measured as
+    the flank's turn at the pitch circle times r_b cos(beta_b); the gap has no teeth."""
+    cb, b = 0.01, 24.0
+    g = gearcad.Gear(teeth=24, module=2, helix_angle=25, crowning=cb, face_width=b,
+                     herringbone=True, herringbone_gap=gap)
+    s = g.spec
+    beta_b = math.asin(math.sin(s.beta) * math.cos(s.alpha_n))
+    k = s.base_diameter / 2 * math.cos(beta_b)
+    r = s.pitch_diameter / 2
+    ref = gearcad.Gear(teeth=24, module=2, helix_angle=25, face_width=b).outline
+    half = (b - gap) / 2
+    for z, expected in ((-b / 2, cb), (-b / 2 + half / 2, 0.0), (-gap / 2, cb),
+                        (gap / 2, cb), (b / 2 - half / 4, cb / 4), (b / 2, cb)):
+        sec = g.outline_at(z)
+        for side in (1, -1):
+            d = k * side * (_flank_angle(ref, r, side) - _flank_angle(sec, r, side))
+            assert d == pytest.approx(expected, abs=2e-7), (z, side)
+    if gap:
+        with pytest.raises(GearError) as e:
+            g.outline_at(0.0)
+        assert e.value.parameter == "at_z"
