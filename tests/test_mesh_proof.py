@@ -30,7 +30,7 @@ def gears(draw):
     face = draw(st.floats(3.0, 15.0)) * module
     options = {}
     kind = draw(st.sampled_from(["plain", "bore", "keyway", "hub", "web", "herringbone",
-                                 "gap", "chamfer"]))
+                                 "gap", "chamfer", "round"]))
     pitch = teeth * module / math.cos(math.radians(helix))
     root = pitch - 2.5 * module + 2 * shift * module
     hole = round(0.3 * (root - 4 * module), 1)
@@ -50,6 +50,8 @@ def gears(draw):
             options["herringbone_gap"] = 0.2 * face
     if kind == "chamfer":
         options["tooth_chamfer"] = 0.2 * module
+    if kind == "round":
+        options["tooth_round"] = 0.3 * module
     try:
         return gearcad.Gear(teeth, module, helix_angle=helix, profile_shift=shift,
                             face_width=face, **options)

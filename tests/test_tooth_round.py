@@ -22,6 +22,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
 
 import gearcad
 from gearcad.errors import GearError
@@ -366,3 +368,30 @@ def test_printing_bottom_chamfer_replaces_the_bottom_round():
              - removed_per_end(g.outline, tip, 0.2, "chamfer"))
     assert design.volume == pytest.approx(exact, rel=1e-6)
     assert man.volume() == pytest.approx(exact, rel=2e-3)  # chords within 5 um
+
+
+@settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(12, 60), st.sampled_from([0.8, 1.0, 1.5]), st.sampled_from([0.0, 12.0, 25.0]),
+       st.sampled_from(["right", "left"]), st.floats(-0.2, 0.5), st.floats(0.1, 0.6),
+       st.sampled_from(["round", "chamfer"]), st.booleans())
+def test_property_tip_edges(teeth, module, helix, hand, shift, fraction, kind, internal):
+    """Random gears and rings with a round or chamfer of a fraction of the module: the checked
+    solid (valid, closed, one solid, volume within 1e-6 of the backend's quadrature) also
+    matches the independent integration of this file within 1e-6."""
+    size = round(fraction * module, 3)
+    try:
+        g = gearcad.Gear(teeth + (30 if internal else 0), module, helix_angle=helix, hand=hand,
+                         profile_shift=shift, face_width=6 * module, internal=internal,
+                         **{f"tooth_{kind}": size})
+        shape = checked_solid(g)
+    except GearError as exc:
+        assert exc.parameter is not None  # e.g. an interference limit of the ring's shaper
+        assume(False)
+    b = g.spec.face_width
+    tip = g.spec.reference_tip_diameter / 2
+    removed = 2 * removed_per_end(g.outline, tip, size, kind, internal)
+    if internal:
+        body = (math.pi * g.spec.rim_outer_diameter() ** 2 / 4 - g.outline.area()) * b
+    else:
+        body = g.outline.area() * b
+    assert solid_volume(shape) == pytest.approx(body - removed, rel=REL)
