@@ -80,8 +80,11 @@ class PartFeatures:
         w, t = self.keyway
         return float(w), float(t)
 
-    def validate(self, root_diameter: float, module: float, face_width: float) -> None:
-        """Check the features against the gear (root diameter, module, face width in mm)."""
+    def validate(self, root_diameter: float, module: float, face_width: float,
+                 tip_diameter: float | None = None) -> None:
+        """Check the features against the gear (root diameter, module, face width in mm;
+        with ``tip_diameter`` also the tip chamfer/round against the tooth depth, which the
+        backends check in any case)."""
         for name in ("bore", "d_flat", "hex_bore", "hub_diameter", "set_screw",
                      "web_thickness", "web_rim_diameter"):
             v = getattr(self, name)
@@ -118,6 +121,12 @@ class PartFeatures:
             if v and face_width is not None:
                 require(v < face_width / 2, name, v,
                         f"must be < face_width / 2 = {face_width / 2:.4g} mm")
+        size = self.tooth_chamfer or self.tooth_round
+        if size and tip_diameter is not None:
+            depth = abs(tip_diameter - root_diameter) / 2
+            name = "tooth_chamfer" if self.tooth_chamfer else "tooth_round"
+            require(size < depth, name, size,
+                    f"must be < the tooth depth {depth:.4g} mm (tip to root)")
         if self.tooth_chamfer and self.tooth_round:
             raise GearError("tooth_chamfer and tooth_round exclude each other (one edge "
                             "treatment)", "tooth_round", self.tooth_round,

@@ -125,7 +125,9 @@ def tip_edge(features) -> TipEdge | None:
 
 
 def check_size(edge: TipEdge, tooth_depth: float, face_width: float) -> None:
-    """GearError unless the size is < the tooth depth (mm, tip to root) and < b/2."""
+    """GearError unless the size is > 0, < the tooth depth (mm, tip to root) and < b/2."""
+    require(math.isfinite(edge.size) and edge.size > 0, edge.parameter, edge.size,
+            "must be > 0 mm")
     require(edge.size < tooth_depth, edge.parameter, edge.size,
             f"must be < the tooth depth {tooth_depth:.4g} mm (tip to root)")
     require(edge.size < face_width / 2, edge.parameter, edge.size,

@@ -395,3 +395,19 @@ def test_property_tip_edges(teeth, module, helix, hand, shift, fraction, kind, i
     else:
         body = g.outline.area() * b
     assert solid_volume(shape) == pytest.approx(body - removed, rel=REL)
+
+
+def test_rack_and_validate_bad_sizes():
+    """Racks are checked when built (tooth depth h_a + h_f = 2.25 m_n = 2.25 mm here);
+    PartFeatures.validate checks the depth when given the tip diameter."""
+    from gearcad.features import PartFeatures
+
+    with pytest.raises(GearError) as info:
+        checked_solid(gearcad.Rack(teeth=4, module=1.0, face_width=6, tooth_round=2.3))
+    assert info.value.parameter == "tooth_round" and "tooth depth 2.25" in str(info.value)
+    with pytest.raises(GearError) as info:
+        checked_solid(gearcad.Rack(teeth=4, module=1.0, face_width=6, tooth_chamfer=-0.2))
+    assert info.value.parameter == "tooth_chamfer"
+    with pytest.raises(GearError) as info:  # d_a = 44, d_f = 35: depth 4.5 mm
+        PartFeatures(tooth_round=4.6).validate(35.0, 2.0, 20.0, tip_diameter=44.0)
+    assert info.value.parameter == "tooth_round" and "4.5" in str(info.value)
