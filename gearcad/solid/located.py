@@ -32,6 +32,7 @@ from gearcad.solid.sweep import (
     _ccw_circle,
     _cylinder_pcurves,
     _line2d,
+    _powers,
     _rotated_curve,
 )
 
@@ -55,9 +56,7 @@ class _LoopPrism:
         self.count = loop.repeats
         self.trsf = step_transform(loop.step_angle, (0.0, 0.0))
         step = TopLoc_Location(self.trsf)
-        self.locations = [TopLoc_Location()]
-        for _ in range(1, self.count):
-            self.locations.append(self.locations[-1].Multiplied(step))
+        self.locations = _powers(step, self.count)
         self.step = step
         p = len(curves)
         self.bottom_geom = [geom_curve(c, z0) for c in curves]
