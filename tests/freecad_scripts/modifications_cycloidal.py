@@ -95,6 +95,7 @@ def main(job: dict) -> dict:
     out["pair"] = pair_facts(pair)
     out["clock"]["pair"] = time.perf_counter()
     pair.PinionTeeth = 10
+    pair.Rotation1 = 3.0  # degrees: the wheel turns, the pinion follows in mesh
     doc.recompute()
     out["pair_changed"] = pair_facts(pair)
 
