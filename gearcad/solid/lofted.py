@@ -68,6 +68,7 @@ from gearcad.solid.features import plan_features
 from gearcad.solid.profile import EDGE_TOLERANCE, circle_loop
 from gearcad.solid.stack import LoopDef, Zone, build_stack, stack_volume
 from gearcad.solid.sweep import LevelLoop, ShellBuilder, _line2d
+from gearcad.solid.volume import solid_volume
 
 
 def _supported(gear) -> None:
@@ -285,7 +286,7 @@ def lofted_solid(gear, check: bool = True) -> TopoDS_Solid:
         solid, expected = _with_features(gear, solid, blocks, teeth)
     if check:
         check_solid(solid, None, what=repr(gear))  # valid, one closed solid
-        volume = measured_volume(solid)
+        volume = solid_volume(solid)
         bound = min(blocks.count * lateral_area(ls) * ls.deviation + 1e-9 * expected,
                     VOLUME_TOLERANCE * expected)
         if not abs(volume - expected) <= bound:
@@ -293,39 +294,6 @@ def lofted_solid(gear, check: bool = True) -> TopoDS_Solid:
                             f"{expected:.9g} mm^3 within {bound:.3g}", "check:volume", volume,
                             f"{expected:.9g} +- {bound:.3g} mm^3")
     return solid
-
-
-def measured_volume(solid) -> float:
-    """Volume (mm^3) of ``solid`` as :func:`gearcad.solid.volume.solid_volume` integrates it,
-    except the trimmed B-spline faces (lofted flanks cut by a tip edge cutter), taken by OCC's
-    adaptive rule (Eps 1e-9) as that module does for tori: its default rule was off by
-    0.038 mm^3 (3 % of the chamfer, 6e-6 of the part) on a z = 17, m = 1, b = 25 end-relieved
-    gear with a 0.3 mm chamfer, where the adaptive rule and the plane sections agree with the
-    removed volume by quadrature to 1e-6 mm^3."""
-    from OCP.BRepAdaptor import BRepAdaptor_Surface
-    from OCP.BRepGProp import BRepGProp_Domain, BRepGProp_Face, BRepGProp_Vinert
-    from OCP.GeomAbs import GeomAbs_BSplineSurface
-    from OCP.TopAbs import TopAbs_FACE
-    from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS
-
-    from gearcad.solid.volume import _bspline_face_volume, solid_volume
-
-    total, cache = 0.0, {}
-    origin = gp_Pnt(0, 0, 0)
-    ex = TopExp_Explorer(solid, TopAbs_FACE)
-    while ex.More():
-        face = TopoDS.Face_s(ex.Current())
-        ex.Next()
-        if BRepAdaptor_Surface(face, False).GetType() == GeomAbs_BSplineSurface:
-            value = _bspline_face_volume(face, cache)  # None if trimmed
-            if value is None:
-                value = BRepGProp_Vinert(BRepGProp_Face(face), BRepGProp_Domain(face), origin,
-                                         origin, 1e-9).Mass()
-            total += value
-        else:
-            total += solid_volume(face)
-    return total
 
 
 def _prism(loops: dict, regions, z0: float, z1: float) -> TopoDS_Solid:

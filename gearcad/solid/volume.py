@@ -8,10 +8,14 @@ The volume is integrated face by face (divergence theorem, F = p/3 about the ori
 * cylinders: in closed form along their boundary (Green's theorem in (u, v));
 * planes: (1/3) (O . N) x area, the area by Green's theorem along the edges (lines and arcs
   in closed form, B-splines by Gauss-Legendre on every knot span);
-* tori (tip edge rounds): ``BRepGProp_Vinert`` with its adaptive rule (Eps 1e-9): the
-  default rule was off by 1e-3 mm^3 on a round of a z=15 m=1 helical gear (1.1e-6 of it);
-* every other face (cones, trimmed B-splines and extrusions): OCC's ``BRepGProp_Vinert``
-  with its default rule, about the origin (exact to ~1e-8 here).
+* tori (tip edge rounds) and trimmed B-spline faces (flanks cut by a tip edge cutter):
+  ``BRepGProp_Vinert`` with its adaptive rule (Eps 1e-9): the default rule was off by
+  1e-3 mm^3 on a round of a z=15 m=1 helical gear (1.1e-6 of it), and by 0.038 mm^3 (6e-6 of
+  the part) on the lofted flanks of a z=17 m=1 b=25 end-relieved gear with a 0.3 mm chamfer,
+  where the adaptive rule and plane sections agree with the removed volume by quadrature to
+  1e-6 mm^3;
+* every other face (cones, trimmed extrusions): OCC's ``BRepGProp_Vinert`` with its default
+  rule, about the origin (exact to ~1e-8 here).
 
 OCC's own ``VolumeProperties`` is not used: its default rule is off by ~1e-6 on trimmed
 cylinders and by ~1e-4 on planes and extrusions bounded by splines with long knot spans, its
@@ -81,9 +85,11 @@ def solid_volume(shape: TopoDS_Shape) -> float:
         kind = BRepAdaptor_Surface(face, False).GetType()
         if kind == GeomAbs_BSplineSurface:
             value = _bspline_face_volume(face, cache)  # None if trimmed
-            if value is not None:
-                total += value
-                continue
+            if value is None:  # trimmed (cut by a tip edge cutter): the adaptive rule
+                value = BRepGProp_Vinert(BRepGProp_Face(face), BRepGProp_Domain(face),
+                                         _ORIGIN, _ORIGIN, 1e-9).Mass()
+            total += value
+            continue
         if kind == GeomAbs_SurfaceOfExtrusion:
             value = _extrusion_face_volume(face, cache)  # None if trimmed / not a B-spline
             if value is not None:
