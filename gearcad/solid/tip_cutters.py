@@ -320,4 +320,22 @@ def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_S
     cls.PerformInfinitePoint(1e-7)
     if cls.State() == TopAbs_IN:  # inside-out shell
         out.Reverse()
-    return out
+    return _unified(out)
+
+
+def _unified(solid: TopoDS_Shape) -> TopoDS_Shape:
+    """``solid`` with the pieces of one surface merged (the end faces' z + 1 pieces, the
+    halves of each root arc: a z=20 round 222 -> 163 faces, 15 ms), kept only if it stays
+    valid with the same volume (1e-9 relative), else ``solid`` as sewn."""
+    from OCP.BRepCheck import BRepCheck_Analyzer
+    from OCP.ShapeUpgrade import ShapeUpgrade_UnifySameDomain
+
+    from gearcad.solid.volume import solid_volume
+
+    unify = ShapeUpgrade_UnifySameDomain(solid, False, True, False)
+    unify.Build()
+    merged = unify.Shape()
+    if merged.IsNull() or not BRepCheck_Analyzer(merged).IsValid():
+        return solid
+    before, after = solid_volume(solid), solid_volume(merged)
+    return merged if abs(after - before) <= 1e-9 * abs(before) else solid
