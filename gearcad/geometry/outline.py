@@ -18,6 +18,9 @@ from gearcad.geometry.bspline import BSplineFit, fit_segment
 from gearcad.geometry.segments import Segment, rotation
 
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(20)
+#: the area rule: 20-point Gauss-Legendre on each quarter of a segment's parameter range
+_AREA_S = np.concatenate([(k + 0.5 * (_GL_X + 1)) / 4 for k in range(4)])
+_AREA_W = np.tile(_GL_W, 4)
 
 
 def sample_segment(segment: Segment, tolerance: float, min_points: int = 3) -> np.ndarray:
@@ -97,18 +100,23 @@ class Outline:
 
     def area(self) -> float:
         """Enclosed area (mm^2), exact to quadrature precision (Green's theorem per segment)."""
+        cached = self.__dict__.get("_area")
+        if cached is not None:
+            return cached
+
         def contour(segs: list[Segment] | tuple[Segment, ...]) -> float:
             total = 0.0
-            for seg in segs:
-                for k in range(4):
-                    s = (k + 0.5 * (_GL_X + 1)) / 4
-                    p = seg.points(s)
-                    d = seg.derivatives(s)
-                    total += 0.5 * float(np.sum(_GL_W * (p[:, 0] * d[:, 1] - p[:, 1] * d[:, 0])))
+            for seg in segs:  # 4 sub-intervals x 20 Gauss points, one evaluation per segment
+                p = seg.points(_AREA_S)
+                d = seg.derivatives(_AREA_S)
+                total += 0.5 * float(np.sum(_AREA_W * (p[:, 0] * d[:, 1] - p[:, 1] * d[:, 0])))
             return total / 8.0
         if self.step_angle != 0.0 and not self.closing and not any(self.step_offset):
-            return self.repeats * contour(self.pattern)  # rotation keeps each copy's share
-        return contour(self.segments)
+            value = self.repeats * contour(self.pattern)  # rotation keeps each copy's share
+        else:
+            value = contour(self.segments)
+        object.__setattr__(self, "_area", value)  # the outline is immutable
+        return value
 
     def bsplines(self, tolerance: float = 1e-4) -> list[BSplineFit]:
         """B-spline fits of every segment in loop order; fitted once per pattern segment."""
