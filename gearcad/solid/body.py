@@ -77,7 +77,10 @@ def rim_diameter(gear) -> float | None:
     if value is None:
         raise GearError("an internal gear needs a rim_diameter", "rim_diameter", None,
                         "a diameter > the root diameter")
-    r_max = float(np.max(np.hypot(*gear.outline.sample(0.01).T)))
+    # the ring's root: the largest radius of one pitch's segments (65 points each; the
+    # outline's sampling at 0.01 mm cost 1.3-2.3 ms per build)
+    s = np.linspace(0.0, 1.0, 65)
+    r_max = max(float(np.max(np.hypot(*seg.points(s).T))) for seg in gear.outline.pattern)
     if not value / 2 > r_max:
         raise GearError(f"rim_diameter={value:g} mm must exceed the internal gear's root "
                         f"diameter {2 * r_max:.6g} mm", "rim_diameter", value,
