@@ -8,8 +8,9 @@ Run: .venv/bin/python benchmarks/bench_freecad.py   (needs freecadcmd: FreeCAD 0
   FreeCAD gear workbench report 6-20 s stalls on large or chamfered gears);
 * the same gear moved (Placement only: the last solid is reused, what a gear pair does
   when it turns its gears);
-* for reference: spur, herringbone, internal ring, rack, a z=80 helical gear and a gear
-  with bore, keyway and tooth chamfer.
+* for reference: spur, herringbone, internal ring, rack, a z=80 helical gear, a gear
+  with bore, keyway and tooth chamfer, profile and lead modifications (tip relief; crowning,
+  whose teeth are lofted through the modified sections) and a cycloidal clock wheel.
 
 FreeCAD runs with PYTHONPATH at this checkout (repo root and freecad_workbench), nothing
 from the venv (FreeCAD has its own numpy 1.24).
@@ -55,6 +56,12 @@ try:
           "tooth_chamfer": 0.5}, 3),
         ("internal ring z=60 m_n=2 (spur)", "make_internal_gear", {}, 7),
         ("helical rack 10 teeth m_n=2 beta=15", "make_rack", {"helix_angle": 15}, 15),
+        ("helical z=20 m_n=2 beta=15, tip relief 0.03", "make_gear",
+         {"helix_angle": 15, "tip_relief": 0.03}, 7),
+        ("spur z=20 m_n=2, crowning 0.02 (lofted)", "make_gear", {"crowning": 0.02}, 5),
+        ("helical z=20 beta=15, crowning 0.02 (lofted)", "make_gear",
+         {"helix_angle": 15, "crowning": 0.02}, 5),
+        ("cycloidal wheel z=30 m=1", "make_cycloidal_gear", {"teeth": 30, "module": 1}, 7),
     ]
     rows = []
     for label, maker, kw, repeat in cases:
