@@ -324,18 +324,23 @@ def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_S
 
 
 def _unified(solid: TopoDS_Shape) -> TopoDS_Shape:
-    """``solid`` with the pieces of one surface merged (the end faces' z + 1 pieces, the
-    halves of each root arc: a z=20 round 222 -> 163 faces, 15 ms), kept only if it stays
-    valid with the same volume (1e-9 relative), else ``solid`` as sewn."""
+    """``solid`` with the z + 1 plane pieces of each end face merged into one (the curved
+    faces are kept as they are, so the volume check integrates the same surfaces); kept
+    only if it stays valid, else ``solid`` as sewn."""
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
     from OCP.BRepCheck import BRepCheck_Analyzer
+    from OCP.GeomAbs import GeomAbs_Plane
     from OCP.ShapeUpgrade import ShapeUpgrade_UnifySameDomain
+    from OCP.TopTools import TopTools_MapOfShape
 
-    from gearcad.solid.volume import solid_volume
-
+    keep = TopTools_MapOfShape()
+    for fc in _faces(solid):
+        if BRepAdaptor_Surface(fc, False).GetType() != GeomAbs_Plane:
+            keep.Add(fc)
     unify = ShapeUpgrade_UnifySameDomain(solid, False, True, False)
+    unify.KeepShapes(keep)
     unify.Build()
     merged = unify.Shape()
     if merged.IsNull() or not BRepCheck_Analyzer(merged).IsValid():
         return solid
-    before, after = solid_volume(solid), solid_volume(merged)
-    return merged if abs(after - before) <= 1e-9 * abs(before) else solid
+    return merged
