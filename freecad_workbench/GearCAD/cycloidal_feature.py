@@ -21,9 +21,8 @@ from typing import Any
 import FreeCAD as App
 
 from GearCAD import props
-from GearCAD.base import FeatureProxy
 from GearCAD.gear_feature import PartProxy
-from GearCAD.pair_feature import _placement, _same, mark_controlled
+from GearCAD.pair_feature import PairProxy, add_pair, mark_controlled, place_members
 
 G = props.GROUP_GEAR
 F = "Tooth form"
@@ -112,51 +111,18 @@ CYCLOIDAL_DATA = (
 
 def cycloidal_kwargs(obj: Any) -> dict[str, Any]:
     """Keywords of ``CycloidalGear`` from a feature's properties."""
-    kw: dict[str, Any] = {}
-    for p in CYCLOIDAL_PROPS:
-        if p.key is None:
-            continue
-        v = props.value(obj, p.name)
-        if p.kind == "Enum":
-            v = None if v == "Auto" else props.api_value(v)
-        elif p.key in AUTO and v == 0:
-            v = None
-        kw[p.key] = v
-    keyway = obj.Keyway
-    if keyway == "DIN 6885-1":
-        kw["keyway"] = True
-    elif keyway == "Custom":
-        kw["keyway"] = (props.value(obj, "KeywayWidth"), props.value(obj, "KeywayDepth"))
-    else:
-        kw["keyway"] = False
+    kw = props.api_keywords(obj, CYCLOIDAL_PROPS, AUTO)
+    kw["keyway"] = props.keyway_keyword(obj)
     return kw
 
 
 def properties_from_kwargs(obj: Any, kwargs: dict[str, Any], face_width: float) -> None:
     """Set the properties from ``CycloidalGear`` keywords (validated by the engine before)."""
     kw = dict(kwargs)
-    keyway = kw.pop("keyway", False)
-    if keyway is True:
-        obj.Keyway = "DIN 6885-1"
-    elif keyway:
-        obj.Keyway = "Custom"
-        obj.KeywayWidth, obj.KeywayDepth = (float(v) for v in keyway)
+    props.set_keyway(obj, kw.pop("keyway", False))
     if kw.get("face_width") is None:
         kw["face_width"] = face_width
-    by_key = {p.key: p for p in CYCLOIDAL_PROPS if p.key}
-    for key, v in kw.items():
-        p = by_key.get(key)
-        if p is None:
-            raise TypeError(f"{obj.Label}: unknown keyword {key!r}")
-        if p.kind == "Enum":
-            v = "Auto" if v is None else props.display_value(p, v)
-        elif p.kind == "Int":
-            v = 0 if v is None else int(v)
-        elif p.kind == "Bool":
-            v = bool(v)
-        else:
-            v = 0.0 if v is None else float(v)
-        setattr(obj, p.name, v)
+    props.set_keywords(obj, CYCLOIDAL_PROPS, kw)
 
 
 class CycloidalGearFeature(PartProxy):
@@ -256,51 +222,24 @@ def write_member(member: Any, gear: Any, mate_teeth: int) -> list[str]:
     return list(CONTROLLED)
 
 
-class CycloidalPairFeature(FeatureProxy):
+class CycloidalPairFeature(PairProxy):
     """A cycloidal wheel and pinion designed together and placed in mesh."""
 
     TYPE = "GearCAD::CycloidalPair"
+    PROPS = PAIR
+    DATA = PAIR_DATA
+    MEMBER_TIPS = ("Name of the wheel feature (set by the pair).",
+                   "Name of the pinion feature (set by the pair).")
 
-    def __init__(self, obj: Any) -> None:
-        super().__init__(obj)
-        self._busy = True
-        try:
-            self.ensure_properties(obj)
-        finally:
-            self._busy = False
-
-    def ensure_properties(self, obj: Any) -> None:
-        props.add_properties(obj, PAIR)
-        props.add_data_properties(obj, PAIR_DATA, props.GROUP_CHECKS)
-        for name, tip in (("Gear1", "Name of the wheel feature (set by the pair)."),
-                          ("Gear2", "Name of the pinion feature (set by the pair).")):
-            if name not in obj.PropertiesList:
-                obj.addProperty("App::PropertyString", name, "Members", tip, 0, True)
-
-    def execute(self, obj: Any) -> None:
-        try:
-            values = {p.name: props.value(obj, p.name) for p in PAIR}
-            pair = design(values)
-            doc = obj.Document
-            wheel, pinion = doc.getObject(obj.Gear1), doc.getObject(obj.Gear2)
-            if wheel is None or pinion is None:
-                raise RuntimeError("the pair's gears are missing (deleted?)")
-            for member, gear, mate in ((wheel, pair.wheel, pair.pinion),
-                                       (pinion, pair.pinion, pair.wheel)):
-                mark_controlled(member, obj, write_member(member, gear, mate.spec.teeth))
-            place = pair.placement(math.radians(props.value(obj, "Rotation1")))
-            for member, (x, y, a) in ((wheel, (0.0, 0.0, place.gear1_rotation)),
-                                      (pinion, (*place.gear2_center, place.gear2_rotation))):
-                new = _placement(obj.Placement, x, y, a)
-                if not _same(member.Placement, new):
-                    member.Placement = new
-            shape = pitch_circles(pair)
-        except Exception as exc:
-            App.Console.PrintError(f"{obj.Label}: {exc}\n")
-            raise
-        shape.Placement = obj.Placement
-        obj.Shape = shape
-        props.set_data(obj, PAIR_DATA, pair_data(pair))
+    def build(self, obj: Any) -> tuple[Any, dict]:
+        pair = design({p.name: props.value(obj, p.name) for p in PAIR})
+        wheel, pinion = self.present_members(obj)
+        for member, gear, mate in ((wheel, pair.wheel, pair.pinion),
+                                   (pinion, pair.pinion, pair.wheel)):
+            mark_controlled(member, obj, write_member(member, gear, mate.spec.teeth))
+        place = pair.placement(math.radians(props.value(obj, "Rotation1")))
+        place_members(obj.Placement, place, wheel, pinion)
+        return pitch_circles(pair), pair_data(pair)
 
 
 def pitch_circles(pair: Any) -> Any:
@@ -343,7 +282,7 @@ def make_cycloidal_pair(wheel_teeth: int = 60, pinion_teeth: int = 8, module: fl
     """Add a cycloidal wheel (at the origin) and pinion (at the centre distance, in mesh),
     designed by ``CycloidalPair.design`` (BS 978-2 proportions, matching rolling circles),
     and recompute. ``rotation1`` (degrees) turns the wheel, the pinion follows."""
-    from GearCAD import _add, _document, _recomputed
+    from GearCAD import _document
 
     values = {"WheelTeeth": int(wheel_teeth), "PinionTeeth": int(pinion_teeth),
               "Module": float(module), "HelixAngle": float(helix_angle),
@@ -355,12 +294,5 @@ def make_cycloidal_pair(wheel_teeth: int = 60, pinion_teeth: int = 8, module: fl
     for gear, label in ((pair.wheel, "Wheel"), (pair.pinion, "Pinion")):
         members.append(make_cycloidal_gear(gear.spec.teeth, gear.spec.module, doc=doc,
                                            name=f"{name}{label}", recompute=False))
-    obj = _add(doc, name, CycloidalPairFeature, "ViewProviderCycloidalPair")
-    obj.Gear1, obj.Gear2 = members[0].Name, members[1].Name
-    for p in PAIR:
-        if p.name in values:
-            setattr(obj, p.name, values[p.name])
-    obj.Rotation1 = float(rotation1)
-    for m in members:
-        mark_controlled(m, obj, [])
-    return _recomputed(obj)
+    return add_pair(doc, name, CycloidalPairFeature, "ViewProviderCycloidalPair", members,
+                    values, rotation1)

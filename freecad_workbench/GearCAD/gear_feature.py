@@ -103,29 +103,14 @@ def _fellows_pitch(name: str) -> float | None:
 # --- properties <-> keywords --------------------------------------------------------------------
 def engine_kwargs(obj: Any, table: tuple[props.Prop, ...]) -> dict[str, Any]:
     """Keywords of ``gearcad.Gear`` / ``gearcad.Rack`` from a feature's properties."""
-    kw: dict[str, Any] = {}
-    for p in table:
-        if p.key is None:
-            continue
-        v = props.value(obj, p.name)
-        if p.key in ZERO_IS_NONE and v == 0:
-            v = None
-        if p.kind == "Enum":
-            v = props.api_value(v)
-        kw[p.key] = v
+    kw = props.api_keywords(obj, table, ZERO_IS_NONE)
     if kw.get("diametral_pitch"):
         kw.pop("module")
     else:
         kw.pop("diametral_pitch", None)
     kw["tooth_system"] = tool_system(obj)
     if "Keyway" in obj.PropertiesList:
-        keyway = obj.Keyway
-        if keyway == "DIN 6885-1":
-            kw["keyway"] = True
-        elif keyway == "Custom":
-            kw["keyway"] = (props.value(obj, "KeywayWidth"), props.value(obj, "KeywayDepth"))
-        else:
-            kw["keyway"] = False
+        kw["keyway"] = props.keyway_keyword(obj)
     return kw
 
 
@@ -135,7 +120,6 @@ def properties_from_kwargs(obj: Any, table: tuple[props.Prop, ...], kwargs: dict
     ``face_width`` fills an omitted face width (the engine's default)."""
     kw = dict(kwargs)
     kw.pop("internal", None)
-    by_key = {p.key: p for p in table if p.key}
     set_tooth_system(obj, kw.pop("tooth_system", "iso53-a"))
     if kw.get("diametral_pitch"):
         obj.DiametralPitch = float(kw.pop("diametral_pitch"))
@@ -161,29 +145,10 @@ def properties_from_kwargs(obj: Any, table: tuple[props.Prop, ...], kwargs: dict
     khk = kw.pop("profile_shift_khk", None)
     if khk is not None:
         kw["profile_shift"] = -float(khk)  # KHK / SDP sign of an internal gear's shift
-    keyway = kw.pop("keyway", False)
-    if keyway is True:
-        obj.Keyway = "DIN 6885-1"
-    elif keyway:
-        obj.Keyway = "Custom"
-        obj.KeywayWidth, obj.KeywayDepth = (float(v) for v in keyway)
+    props.set_keyway(obj, kw.pop("keyway", False))
     if kw.get("face_width") is None:
         kw["face_width"] = face_width
-    for key, v in kw.items():
-        p = by_key.get(key)
-        if p is None:
-            raise TypeError(f"{obj.Label}: unknown keyword {key!r}")
-        if v is None:
-            v = 0 if p.kind == "Int" else 0.0
-        if p.kind == "Enum":
-            v = props.display_value(p, v)
-        elif p.kind == "Int":
-            v = int(v)
-        elif p.kind == "Bool":
-            v = bool(v)
-        elif p.kind in ("Length", "Float", "Angle", "Distance"):
-            v = float(v)
-        setattr(obj, p.name, v)
+    props.set_keywords(obj, table, kw)
 
 
 def keep_in_step(obj: Any, prop: str) -> None:

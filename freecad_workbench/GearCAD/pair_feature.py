@@ -251,10 +251,25 @@ def _same(a: App.Placement, b: App.Placement) -> bool:
         < 1e-12 and (a.Rotation.Axis - b.Rotation.Axis).Length < 1e-9
 
 
-class PairFeature(FeatureProxy):
-    """Two GearCAD gears (or a gear and a rack) designed and placed as a meshing pair."""
+def place_members(base: App.Placement, place: Any, gear1: Any, gear2: Any) -> None:
+    """Put gear 1 at ``base``'s origin and gear 2 at its centre, both turned as ``place`` (a
+    pair's ``placement()``: gear 1's rotation, gear 2's centre and rotation, radians) says."""
+    for member, (x, y, a) in ((gear1, (0.0, 0.0, place.gear1_rotation)),
+                              (gear2, (*place.gear2_center, place.gear2_rotation))):
+        new = _placement(base, x, y, a)
+        if not _same(member.Placement, new):
+            member.Placement = new
 
-    TYPE = "GearCAD::GearPair"
+
+class PairProxy(FeatureProxy):
+    """Two GearCAD gear features designed and placed in mesh by a pair: its inputs
+    ``PROPS``, its read-only values ``DATA``, its members by name (``Gear1``, ``Gear2``).
+    ``build`` returns the pair's reference shape and its data."""
+
+    PROPS: tuple[props.Prop, ...] = ()
+    DATA: tuple = ()
+    MEMBER_TIPS = ("Name of the gear 1 feature (set by the pair).",
+                   "Name of the gear 2 feature (set by the pair).")
 
     def __init__(self, obj: Any) -> None:
         super().__init__(obj)
@@ -265,10 +280,9 @@ class PairFeature(FeatureProxy):
             self._busy = False
 
     def ensure_properties(self, obj: Any) -> None:
-        props.add_properties(obj, PAIR)
-        props.add_data_properties(obj, PAIR_DATA, props.GROUP_CHECKS)
-        for name, tip in (("Gear1", "Name of the gear 1 feature (set by the pair)."),
-                          ("Gear2", "Name of the gear 2 feature (set by the pair).")):
+        props.add_properties(obj, self.PROPS)
+        props.add_data_properties(obj, self.DATA, props.GROUP_CHECKS)
+        for name, tip in zip(("Gear1", "Gear2"), self.MEMBER_TIPS, strict=True):
             if name not in obj.PropertiesList:
                 obj.addProperty("App::PropertyString", name, "Members", tip, 0, True)
 
@@ -276,31 +290,34 @@ class PairFeature(FeatureProxy):
         doc = obj.Document
         return doc.getObject(obj.Gear1), doc.getObject(obj.Gear2)
 
-    def execute(self, obj: Any) -> None:
-        try:
-            pair = design(pair_values(obj))
-            g1, g2 = self.members(obj)
-            if g1 is None or g2 is None:
-                raise RuntimeError("the pair's gears are missing (deleted?)")
-            dp = props.value(obj, "DiametralPitch")
-            for member, part in ((g1, pair.gear1), (g2, pair.gear2)):
-                names = write_member(member, part.spec, dp)
-                mark_controlled(member, obj, names)
-            rot = math.radians(props.value(obj, "Rotation1"))
-            place = pair.placement(rot)
-            base = obj.Placement
-            for member, (x, y, a) in ((g1, (0.0, 0.0, place.gear1_rotation)),
-                                      (g2, (*place.gear2_center, place.gear2_rotation))):
-                new = _placement(base, x, y, a)
-                if not _same(member.Placement, new):
-                    member.Placement = new
-            shape = reference_shape(pair, place)
-        except Exception as exc:
-            App.Console.PrintError(f"{obj.Label}: {exc}\n")
-            raise
-        shape.Placement = obj.Placement
-        obj.Shape = shape
-        props.set_data(obj, PAIR_DATA, pair_data(pair))
+    def present_members(self, obj: Any) -> tuple[Any, Any]:
+        """The two member features (RuntimeError when one is missing)."""
+        g1, g2 = self.members(obj)
+        if g1 is None or g2 is None:
+            raise RuntimeError("the pair's gears are missing (deleted?)")
+        return g1, g2
+
+    def set_data(self, obj: Any, data: dict) -> None:
+        props.set_data(obj, self.DATA, data)
+
+
+class PairFeature(PairProxy):
+    """Two GearCAD gears (or a gear and a rack) designed and placed as a meshing pair."""
+
+    TYPE = "GearCAD::GearPair"
+    PROPS = PAIR
+    DATA = PAIR_DATA
+
+    def build(self, obj: Any) -> tuple[Any, dict]:
+        pair = design(pair_values(obj))
+        g1, g2 = self.present_members(obj)
+        dp = props.value(obj, "DiametralPitch")
+        for member, part in ((g1, pair.gear1), (g2, pair.gear2)):
+            names = write_member(member, part.spec, dp)
+            mark_controlled(member, obj, names)
+        place = pair.placement(math.radians(props.value(obj, "Rotation1")))
+        place_members(obj.Placement, place, g1, g2)
+        return reference_shape(pair, place), pair_data(pair)
 
     def changed(self, obj: Any, prop: str) -> None:
         if prop == "DiametralPitch" and obj.DiametralPitch > 0:
@@ -366,7 +383,7 @@ def make_gear_pair(teeth1: int | None = None, teeth2: int | None = None,
     module 2 (or the linked gears' values). Options of one gear only (a bore, a hub ...) are
     set on that gear's feature.
     """
-    from GearCAD import _add, _document, _make, _recomputed
+    from GearCAD import _document, _make
 
     for g in (gear1, gear2):
         if g is not None and getattr(g.Proxy, "Type", "") not in (
@@ -416,13 +433,23 @@ def make_gear_pair(teeth1: int | None = None, teeth2: int | None = None,
             given = _make(kinds[kind], {"teeth": teeth, "module": part.spec.normal_module},
                           doc, f"{name}{label}", recompute=False)
         members.append(given)
-    obj = _add(doc, name, PairFeature, "ViewProviderGearPair")
+    return add_pair(doc, name, PairFeature, "ViewProviderGearPair", members, values,
+                    rotation1)
+
+
+def add_pair(doc: Any, name: str, proxy: type[PairProxy], view_provider: str,
+             members: list[Any], values: dict[str, Any], rotation1: float) -> Any:
+    """Add a pair feature over its two ``members`` with the input ``values`` (property name
+    -> value), turned by ``rotation1`` (degrees), and recompute it."""
+    from GearCAD import _add, _recomputed
+
+    obj = _add(doc, name, proxy, view_provider)
     obj.Gear1, obj.Gear2 = members[0].Name, members[1].Name
-    for p in PAIR:
+    for p in proxy.PROPS:
         if p.name in values:
             v = values[p.name]
             setattr(obj, p.name, float(v) if p.kind in ("Length", "Float", "Angle") else v)
-    obj.Rotation1 = rotation1
+    obj.Rotation1 = float(rotation1)
     for m in members:
         mark_controlled(m, obj, [])
     return _recomputed(obj)

@@ -398,6 +398,75 @@ def display_value(prop: Prop, api: Any) -> str:
     raise ValueError(f"{prop.name}: {api!r} is not one of {list(prop.enum)}")
 
 
+FLOAT_KINDS = ("Length", "Float", "Angle", "Distance")
+
+
+def api_keywords(obj: Any, table: tuple[Prop, ...], zero_is_none: set[str] | frozenset[str]
+                 ) -> dict[str, Any]:
+    """The Python API keywords of ``table``'s properties (those with a key): enumerations
+    spelled the API's way ("Auto" -> None), 0 -> None for the keys in ``zero_is_none``."""
+    kw: dict[str, Any] = {}
+    for p in table:
+        if p.key is None:
+            continue
+        v = value(obj, p.name)
+        if p.kind == "Enum":
+            v = None if v == "Auto" else api_value(v)
+        elif p.key in zero_is_none and v == 0:
+            v = None
+        kw[p.key] = v
+    return kw
+
+
+def property_value(prop: Prop, api: Any) -> Any:
+    """The value of ``prop`` for an API keyword's value: None -> 0 (or "Auto" where the
+    enumeration has it), enumerations spelled as the property shows them."""
+    if api is None:
+        if prop.kind == "Enum" and "Auto" in prop.enum:
+            return "Auto"
+        api = 0 if prop.kind == "Int" else 0.0
+    if prop.kind == "Enum":
+        return display_value(prop, api)
+    if prop.kind == "Int":
+        return int(api)
+    if prop.kind == "Bool":
+        return bool(api)
+    if prop.kind in FLOAT_KINDS:
+        return float(api)
+    return api
+
+
+def set_keywords(obj: Any, table: tuple[Prop, ...], kwargs: dict[str, Any]) -> None:
+    """Set the properties of ``table`` from Python API keywords (TypeError on an unknown one)."""
+    by_key = {p.key: p for p in table if p.key}
+    for key, v in kwargs.items():
+        p = by_key.get(key)
+        if p is None:
+            raise TypeError(f"{obj.Label}: unknown keyword {key!r}")
+        setattr(obj, p.name, property_value(p, v))
+
+
+def keyway_keyword(obj: Any) -> Any:
+    """The API's ``keyway`` from the Keyway properties: True (DIN 6885-1), (width, depth) in
+    mm, or False."""
+    keyway = obj.Keyway
+    if keyway == "DIN 6885-1":
+        return True
+    if keyway == "Custom":
+        return (value(obj, "KeywayWidth"), value(obj, "KeywayDepth"))
+    return False
+
+
+def set_keyway(obj: Any, keyway: Any) -> None:
+    """Set the Keyway properties from the API's ``keyway`` (True, (width, depth) mm, or a
+    false value: left as it is)."""
+    if keyway is True:
+        obj.Keyway = "DIN 6885-1"
+    elif keyway:
+        obj.Keyway = "Custom"
+        obj.KeywayWidth, obj.KeywayDepth = (float(v) for v in keyway)
+
+
 def value(obj: Any, name: str) -> Any:
     """A property's value in gearcad units: quantities as float mm / degrees."""
     v = getattr(obj, name)
@@ -421,7 +490,7 @@ def set_data(obj: Any, table: tuple[tuple[str, str, str, str], ...], data: dict)
         if key not in data or name not in obj.PropertiesList:
             continue
         v = data[key]
-        if kind in ("Length", "Angle", "Float", "Distance"):
+        if kind in FLOAT_KINDS:
             v = 0.0 if v is None else float(v)
             if v != v:  # NaN: the quantity does not exist for this gear
                 v = 0.0
