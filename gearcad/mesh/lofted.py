@@ -53,6 +53,7 @@ from gearcad.mesh.build import (
 )
 from gearcad.mesh.extrude import prism
 from gearcad.mesh.sampling import sample_segment_chords
+from gearcad.mesh.section_features import section_features
 
 _MAX_LEVELS = 4000
 
@@ -258,67 +259,9 @@ def _with_features(gear, body: m3d.Manifold, tol: float, bottom_chamfer: float):
     """Hubs, bore, web, lightening holes, set screws and chamfers as the unmodified mesh
     (:func:`gearcad.mesh.build.build_gear_mesh`) makes them. Returns (body, volume added,
     volume slack, genus, what was built)."""
-    spec, feats = gear.spec, gear.features
-    b = float(spec.face_width)
-    m_n = spec.normal_module
-    root_r = spec.reference_root_diameter / 2.0
-    volume, slack, genus, built = 0.0, 0.0, 0, []
-    hole = parts.hole_region(feats, tol)
-    z_lo, z_hi = 0.0, b
-    if feats.hub_diameter and feats.hub_length > 0:
-        hub_r = feats.hub_diameter / 2.0
-        hubs = []
-        if feats.hub_side in ("top", "both"):
-            hubs.append(prism([parts.circle(hub_r, tol)], b, b + feats.hub_length))
-            z_hi = b + feats.hub_length
-        if feats.hub_side in ("bottom", "both"):
-            hubs.append(prism([parts.circle(hub_r, tol)], -feats.hub_length, 0.0))
-            z_lo = -feats.hub_length
-        body = m3d.Manifold.batch_boolean([body, *hubs], m3d.OpType.Add)
-        volume += math.pi * hub_r**2 * feats.hub_length * len(hubs)
-        built.append(f"hub {feats.hub_side}")
-    cutters: list[m3d.Manifold] = []
-    if hole is not None:
-        cutters.append(hole.section.extrude(z_hi - z_lo + 2.0).translate((0, 0, z_lo - 1.0)))
-        volume -= hole.area * (z_hi - z_lo)
-        genus += 1
-        built.append(f"bore {hole.kind}")
-    if feats.web_thickness is not None:
-        boss, rim = parts.web_geometry(feats, hole, 2.0 * root_r, m_n)
-        ring = [parts.circle(rim, tol), parts.circle(boss, tol)[::-1]]
-        depth = (b - feats.web_thickness) / 2.0
-        cutters.append(prism(ring, -1.0, depth))
-        cutters.append(prism(ring, b - depth, b + 1.0))
-        volume -= math.pi * (rim**2 - boss**2) * 2.0 * depth
-        built.append(f"web {feats.web_thickness:g}")
-        if feats.lightening_holes:
-            n = int(feats.lightening_holes)
-            rc, rl = parts.lightening_layout(n, boss, rim)
-            for k in range(n):
-                a = (k + 0.5) * 2.0 * math.pi / n
-                c = (rc * math.cos(a), rc * math.sin(a))
-                cutters.append(prism([parts.circle(rl, tol, c)], -1.0, b + 1.0))
-            volume -= n * math.pi * rl**2 * feats.web_thickness
-            genus += n
-            built.append(f"lightening holes {n}")
-    if feats.set_screw:
-        if not (feats.hub_diameter and feats.hub_length > 0):
-            raise GearError("set_screw needs a hub (hub_diameter and hub_length)", "set_screw",
-                            feats.set_screw, "a hub")
-        if hole is None:
-            raise GearError("set_screw needs a bore", "set_screw", feats.set_screw, "a bore")
-        rs = feats.set_screw / 2.0
-        require(feats.set_screw < feats.hub_length, "set_screw", feats.set_screw,
-                f"must be < hub_length {feats.hub_length:g} mm")
-        hub_r = feats.hub_diameter / 2.0
-        sides = ("top", "bottom") if feats.hub_side == "both" else (feats.hub_side,)
-        for side in sides:  # one radial hole along +x at mid-length of each hub
-            zc = b + feats.hub_length / 2.0 if side == "top" else -feats.hub_length / 2.0
-            cutters.append(m3d.CrossSection([parts.circle(rs, tol)]).extrude(hub_r + 1.0)
-                           .rotate((0.0, 90.0, 0.0)).translate((0.0, 0.0, zc)))
-            volume -= parts.set_screw_volume(hole, hub_r, rs)
-            genus += 1
-        built.append(f"set screw {feats.set_screw:g} x{len(sides)}")
+    fs = section_features(gear, body, tol)
+    body, cutters, volume, genus, built = fs.body, fs.cutters, fs.volume, fs.genus, fs.built
+    slack = 0.0
     edge_cutters, edge_volume, edge_names = _tip_edge_cuts(gear, tol, bottom_chamfer)
     cutters += edge_cutters
     volume -= edge_volume
