@@ -80,15 +80,8 @@ class CycloidalGear(PartAPI):
                 f"tip_form={s.tip_form!r})")
 
 
-def _features(spec: CycloidalSpec, options: dict[str, Any]) -> PartFeatures:
-    known = set(PartFeatures.__dataclass_fields__)
-    unknown = sorted(set(options) - known)
-    if unknown:
-        raise TypeError("CycloidalGear() got unexpected keyword argument(s): "
-                        + ", ".join(unknown))
-    f = PartFeatures(**options)
-    f.validate(spec.reference_root_diameter, spec.normal_module, spec.face_width)
-    return f
+def _features(spec, options: dict[str, Any]) -> PartFeatures:
+    return PartFeatures.for_part(spec, options, "CycloidalGear")
 
 
 @dataclass(frozen=True)

@@ -80,6 +80,37 @@ class PartFeatures:
         w, t = self.keyway
         return float(w), float(t)
 
+    @classmethod
+    def for_part(cls, spec, options: dict, owner: str) -> PartFeatures:
+        """The validated features of a part built from ``spec`` (a gear, cycloidal gear or
+        rack spec) out of the constructor keywords ``options``; ``owner`` names the class in
+        the TypeError for an unknown keyword."""
+        unknown = sorted(set(options) - set(cls.__dataclass_fields__))
+        if unknown:
+            raise TypeError(f"{owner}() got unexpected keyword argument(s): "
+                            + ", ".join(unknown))
+        f = cls(**options)
+        if hasattr(spec, "rack_length"):
+            f.validate_rack(spec.profile.tip_height - spec.profile.root_height,
+                            spec.face_width)
+        else:
+            f.validate(spec.reference_root_diameter, spec.normal_module, spec.face_width,
+                       tip_diameter=spec.reference_tip_diameter)
+        return f
+
+    def validate_rack(self, tooth_depth: float, face_width: float) -> None:
+        """Check the features of a rack (tooth depth tip to root and face width, mm): only
+        herringbone (with its gap) and the tip edge chamfer or round apply to a rack."""
+        used = [k for k in ("bore", "d_flat", "hex_bore", "hub_diameter", "set_screw",
+                            "web_thickness", "web_rim_diameter")
+                if getattr(self, k) is not None]
+        used += [k for k in ("keyway", "lightening_holes") if getattr(self, k)]
+        if used:
+            raise GearError(f"racks take no {', '.join(used)} (only herringbone and the tip "
+                            "edge chamfer or round)", used[0], getattr(self, used[0]),
+                            "none on a rack")
+        self._edges_and_gap(face_width, tooth_depth)
+
     def validate(self, root_diameter: float, module: float, face_width: float,
                  tip_diameter: float | None = None) -> None:
         """Check the features against the gear (root diameter, module, face width in mm;
@@ -115,27 +146,8 @@ class PartFeatures:
             if hole is not None:
                 require(self.hub_diameter > hole, "hub_diameter", self.hub_diameter,
                         f"must be larger than the bore {hole:g} mm")
-        for name in ("tooth_chamfer", "tooth_round"):
-            v = getattr(self, name)
-            require(require_finite(name, v) >= 0, name, v, "must be >= 0 mm")
-            if v and face_width is not None:
-                require(v < face_width / 2, name, v,
-                        f"must be < face_width / 2 = {face_width / 2:.4g} mm")
-        size = self.tooth_chamfer or self.tooth_round
-        if size and tip_diameter is not None:
-            depth = abs(tip_diameter - root_diameter) / 2
-            name = "tooth_chamfer" if self.tooth_chamfer else "tooth_round"
-            require(size < depth, name, size,
-                    f"must be < the tooth depth {depth:.4g} mm (tip to root)")
-        if self.tooth_chamfer and self.tooth_round:
-            raise GearError("tooth_chamfer and tooth_round exclude each other (one edge "
-                            "treatment)", "tooth_round", self.tooth_round,
-                            "0 with a tooth_chamfer")
-        require(self.herringbone_gap >= 0, "herringbone_gap", self.herringbone_gap,
-                "must be >= 0")
-        if self.herringbone_gap:
-            require(self.herringbone_gap < face_width, "herringbone_gap", self.herringbone_gap,
-                    f"must be < face_width {face_width:g} mm")
+        self._edges_and_gap(face_width, None if tip_diameter is None
+                            else abs(tip_diameter - root_diameter) / 2)
         if self.web_thickness is not None:
             require(self.web_thickness < face_width, "web_thickness", self.web_thickness,
                     f"must be < face_width {face_width:g} mm")
@@ -144,3 +156,27 @@ class PartFeatures:
         if self.lightening_holes and self.web_thickness is None:
             raise GearError("lightening_holes need a web (web_thickness)", "lightening_holes",
                             self.lightening_holes, "a web_thickness")
+
+    def _edges_and_gap(self, face_width: float | None, tooth_depth: float | None) -> None:
+        """The tip edge chamfer / round (>= 0, < b/2, < the tooth depth, not both) and the
+        herringbone gap (>= 0, < b), mm."""
+        for name in ("tooth_chamfer", "tooth_round"):
+            v = getattr(self, name)
+            require(require_finite(name, v) >= 0, name, v, "must be >= 0 mm")
+            if v and face_width is not None:
+                require(v < face_width / 2, name, v,
+                        f"must be < face_width / 2 = {face_width / 2:.4g} mm")
+        size = self.tooth_chamfer or self.tooth_round
+        if size and tooth_depth is not None:
+            name = "tooth_chamfer" if self.tooth_chamfer else "tooth_round"
+            require(size < tooth_depth, name, size,
+                    f"must be < the tooth depth {tooth_depth:.4g} mm (tip to root)")
+        if self.tooth_chamfer and self.tooth_round:
+            raise GearError("tooth_chamfer and tooth_round exclude each other (one edge "
+                            "treatment)", "tooth_round", self.tooth_round,
+                            "0 with a tooth_chamfer")
+        require(require_finite("herringbone_gap", self.herringbone_gap) >= 0,
+                "herringbone_gap", self.herringbone_gap, "must be >= 0")
+        if self.herringbone_gap and face_width is not None:
+            require(self.herringbone_gap < face_width, "herringbone_gap", self.herringbone_gap,
+                    f"must be < face_width {face_width:g} mm")

@@ -158,11 +158,5 @@ class Gear(PartAPI):
                 f"tooth_system={s.system.name!r})")
 
 
-def _features(spec: GearSpec, options: dict[str, Any]) -> PartFeatures:
-    known = set(PartFeatures.__dataclass_fields__)
-    unknown = sorted(set(options) - known)
-    if unknown:
-        raise TypeError(f"Gear() got unexpected keyword argument(s): {', '.join(unknown)}")
-    f = PartFeatures(**options)
-    f.validate(spec.reference_root_diameter, spec.normal_module, spec.face_width)
-    return f
+def _features(spec, options: dict[str, Any]) -> PartFeatures:
+    return PartFeatures.for_part(spec, options, "Gear")

@@ -24,7 +24,7 @@ class Rack(PartAPI):
         feature_names = set(PartFeatures.__dataclass_fields__)
         features = {k: options.pop(k) for k in list(options) if k in feature_names}
         self.spec: RackSpec = make_rack_spec(teeth, module, **options)
-        self.features = PartFeatures(**features)
+        self.features = PartFeatures.for_part(self.spec, features, "Rack")
 
     @cached_property
     def data(self) -> dict[str, Any]:

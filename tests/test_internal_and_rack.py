@@ -202,3 +202,20 @@ def test_cli_internal_and_rack(tmp_path):
                     "--module", "2", "-o", str(csv)], check=True, capture_output=True)
     pts = np.loadtxt(csv, delimiter=",", skiprows=1)
     assert pts[:, 1].max() == pytest.approx(2.0) and pts[:, 1].min() < -2.5
+
+
+def test_rack_features_are_checked_when_the_rack_is_made():
+    """A rack takes herringbone and the tip edge chamfer or round only; the chamfer must stay
+    below the tooth depth h_a + h_f = 2.25 m (ISO 53 A basic rack: 1 m + 1.25 m)."""
+    from gearcad.errors import GearError
+
+    gearcad.Rack(teeth=10, module=2, helix_angle=20, herringbone=True, tooth_chamfer=0.5)
+    with pytest.raises(GearError) as e:
+        gearcad.Rack(teeth=10, module=2, bore=5)
+    assert e.value.parameter == "bore"
+    with pytest.raises(GearError) as e:
+        gearcad.Rack(teeth=10, module=2, tooth_chamfer=4.5)
+    assert e.value.parameter == "tooth_chamfer" and "4.5 mm" in str(e.value)
+    with pytest.raises(GearError) as e:
+        gearcad.Gear(20, 2, tooth_round=4.5)  # same depth on the standard gear
+    assert e.value.parameter == "tooth_round"
