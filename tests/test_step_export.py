@@ -125,3 +125,21 @@ def test_spur_step_is_compact(tmp_path):
     path = tmp_path / "spur.step"
     gearcad.Gear(teeth=20, module=2, face_width=10).export_step(str(path))
     assert path.stat().st_size < 408_000
+
+
+def test_step_description_lists_features_and_modifications(tmp_path):
+    """Part features and modifications in the product description: a 20 mm bore takes the
+    DIN 6885-1 key 6 x 6 with hub depth t2 = 2.8 mm (bores over 17 up to 22 mm)."""
+    g = gearcad.Gear(teeth=30, module=2, face_width=12, bore=20, keyway=True,
+                     hub_diameter=36, hub_length=8, tooth_chamfer=0.4, tip_relief=0.02,
+                     tip_relief_start=62.0)
+    path = tmp_path / "featured.step"
+    g.export_step(str(path))
+    text = path.read_text()
+    desc = re.search(r"PRODUCT\('([^']*)','([^']*)',\s*'([^']*)'", text, re.S).group(3)
+    desc = desc.replace("\n", "")
+    for item in ("bore=20 mm", "keyway=6x2.8 mm (DIN 6885-1)", "hub_diameter=36 mm",
+                 "hub_length=8 mm", "hub_side=top", "tooth_chamfer=0.4 mm",
+                 "tip_relief=0.02 mm linear from d=62 mm"):
+        assert item in desc, (item, desc)
+    assert "set_screw" not in desc and "lightening_holes" not in desc

@@ -9,6 +9,7 @@ on the planar end faces they would double the file.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import os
 from collections.abc import Iterator
 
@@ -49,7 +50,8 @@ def gear_description(gear) -> str:
                           f"tip_diameter={s.reference_tip_diameter:.6g} mm",
                           f"rolling_diameters={d.get('addendum_rolling_diameter')}/"
                           f"{d.get('dedendum_rolling_diameter')} mm",
-                          f"face_width={s.face_width:g} mm"])
+                          f"face_width={s.face_width:g} mm"]
+                         + feature_items(gear.features))
     rack = hasattr(s, "rack_length")
     parts = [f"gearcad {__version__}" + (" rack" if rack else ""),
              f"teeth={s.teeth_count if rack else s.teeth}",
@@ -69,7 +71,52 @@ def gear_description(gear) -> str:
         parts.append("internal=true")
     if gear.features.herringbone:
         parts.append(f"herringbone_gap={gear.features.herringbone_gap:g} mm")
-    return "; ".join(parts)
+    return "; ".join(parts + modification_items(s) + feature_items(gear.features))
+
+
+def modification_items(spec) -> list[str]:
+    """The profile and lead modifications of a gear spec as ``name=value`` items (mm)."""
+    out = []
+    for name in ("tip_relief", "root_relief"):
+        relief = getattr(spec, name, None)
+        if relief is not None:
+            flank = getattr(spec, name + "_flank", "both")
+            out.append(f"{name}={relief.depth:g} mm {relief.shape} from "
+                       f"d={relief.start_diameter:.6g} mm"
+                       + ("" if flank == "both" else f" ({flank} flank)"))
+    if getattr(spec, "crowning", 0.0):
+        out.append(f"crowning={spec.crowning:g} mm {spec.crowning_shape}")
+    if getattr(spec, "end_relief", 0.0):
+        out.append(f"end_relief={spec.end_relief:g} mm over {spec.end_relief_length:g} mm")
+    if getattr(spec, "helix_correction", 0.0):
+        out.append(f"helix_correction={spec.helix_correction:g} mm")
+    return out
+
+
+def feature_items(features) -> list[str]:
+    """The part features that differ from none as ``name=value`` items (mm; a DIN 6885-1
+    keyway as its width x hub depth)."""
+    out = []
+    for fd in dataclasses.fields(features):
+        value = getattr(features, fd.name)
+        if fd.name == "hub_side":
+            if features.hub_diameter:
+                out.append(f"hub_side={value}")
+            continue
+        if fd.name.startswith("herringbone") or value is None or value is False \
+                or value == fd.default:
+            continue
+        if fd.name == "keyway":
+            width, depth = features.keyway_size()
+            out.append(f"keyway={width:g}x{depth:g} mm"
+                       + (" (DIN 6885-1)" if value is True else ""))
+        elif isinstance(value, bool):
+            out.append(f"{fd.name}=true")
+        elif fd.name == "lightening_holes":
+            out.append(f"{fd.name}={value}")
+        else:
+            out.append(f"{fd.name}={value:g} mm")
+    return out
 
 
 _STATICS = (("write.step.unit", "c"), ("write.surfacecurve.mode", "i"),
