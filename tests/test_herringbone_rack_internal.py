@@ -518,3 +518,21 @@ def test_cli_internal_herringbone_gap_step_and_stl(tmp_path):
     reader.TransferRoots()
     assert solid_volume(reader.OneShape()) == pytest.approx(expected, rel=VOLUME_REL)
     assert (tmp_path / "ring.stl").stat().st_size > 84
+
+
+def test_deep_interference_reports_no_backlash_rather_than_nan():
+    """A rack pushed 0.2 m_n deep into the pinion: flanks overlapping beyond the search
+    have no backlash (-inf, null in JSON), never NaN."""
+    import warnings
+
+    from gearcad.mesh.interference import check_pair
+
+    g1 = gearcad.Gear(18, 2, helix_angle=20, hand="left", face_width=20,
+                      thickness_allowance=0.1, herringbone=True, herringbone_gap=4.0)
+    rack = gearcad.Rack(14, 2, helix_angle=20, face_width=20, thickness_allowance=0.04,
+                        herringbone=True, herringbone_gap=4.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        r = check_pair(g1, rack, 18 - 0.2, steps=4)
+    assert not r.passed
+    assert not math.isnan(r.min_backlash) and not math.isnan(r.max_backlash)

@@ -561,7 +561,11 @@ def check_pair(gear1, gear2, center_distance: float | None = None, steps: int = 
     span = pair.twist_rate1 * pair.block / pitch1 * steps  # in steps
     side_ccw = np.array([_window_min(ccw, k, span) for k in range(steps)])
     side_cw = np.array([_window_min(cw, k, span) for k in range(steps)])
-    backlash = side_ccw + side_cw
+    # a flank overlapping by more than the search reaches (-inf) leaves no backlash to
+    # measure, whatever the other flank's clearance (+inf + -inf would be NaN)
+    deep = np.isneginf(side_ccw) | np.isneginf(side_cw)
+    with np.errstate(invalid="ignore"):
+        backlash = np.where(deep, -np.inf, side_ccw + side_cw)
     width = pair.face_width
     volumes = areas * width
     allowance = np.zeros(steps)
