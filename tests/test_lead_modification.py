@@ -124,3 +124,36 @@ def test_herringbone_halves_are_crowned_over_their_own_width(gap):
         with pytest.raises(GearError) as e:
             g.outline_at(0.0)
         assert e.value.parameter == "at_z"
+
+
+def test_outline_cli_at_z_of_a_herringbone(tmp_path):
+    """gearcad outline --herringbone --at-z: at the upper half's apex (z = gap / 2) the flanks
+    sit C_beta into the tooth (parabolic crowning of the half), the same flank turn the
+    Python API measures; inside the gap it exits 2."""
+    import subprocess
+    import sys
+
+    cb, b, gap = 0.01, 20.0, 4.0
+    base = [sys.executable, "-m", "gearcad", "outline", "--teeth", "30", "--module", "2",
+            "--helix-angle", "20", "--face-width", str(b), "--crowning", str(cb),
+            "--herringbone", "--herringbone-gap", str(gap)]
+    out = tmp_path / "apex.csv"
+    subprocess.run(base + ["--at-z", str(gap / 2), "--tolerance", "0.00001", "-o", str(out)],
+                   check=True, capture_output=True)
+    pts = np.loadtxt(out, delimiter=",", skiprows=1)
+    g = gearcad.Gear(30, 2, helix_angle=20, face_width=b)
+    s = g.spec
+    beta_b = math.asin(math.sin(s.beta) * math.cos(s.alpha_n))
+    k = s.base_diameter / 2 * math.cos(beta_b)
+    r = s.pitch_diameter / 2
+
+    class Sampled:  # the CSV polygon where _flank_angle expects an outline
+        def sample(self, _tol):
+            return pts
+
+    for side in (1, -1):
+        d = k * side * (_flank_angle(g.outline, r, side) - _flank_angle(Sampled(), r, side))
+        assert d == pytest.approx(cb, abs=2e-5)  # the chords sag <= 0.01 um
+    bad = subprocess.run(base + ["--at-z", "0", "-o", str(tmp_path / "gap.csv")],
+                         capture_output=True, text=True)
+    assert bad.returncode == 2 and "herringbone gap" in bad.stderr
