@@ -32,9 +32,7 @@ pytest.importorskip("OCP")
 import manifold3d as m3d  # noqa: E402
 from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
-from OCP.Bnd import Bnd_Box  # noqa: E402
 from OCP.BRepAlgoAPI import BRepAlgoAPI_Section  # noqa: E402
-from OCP.BRepBndLib import BRepBndLib  # noqa: E402
 from OCP.gp import gp_Dir, gp_Pln, gp_Pnt  # noqa: E402
 
 import gearcad  # noqa: E402
@@ -43,16 +41,10 @@ from gearcad.mesh import proved_mesh  # noqa: E402
 from gearcad.solid.body import GROOVE_DEPTH, gear_body  # noqa: E402
 from gearcad.solid.check import check_solid, solid_volume  # noqa: E402
 from gearcad.solid.measure import SectionProbe  # noqa: E402
+from tests.support.occ import bbox as _bbox  # noqa: E402
 
 SECTION_LIMIT = 1e-3  # mm: the 1 micrometre
 VOLUME_REL = 1e-6
-
-
-def _bbox(shape):
-    box = Bnd_Box()
-    box.SetGap(0.0)
-    BRepBndLib.AddOptimal_s(shape, box, False, False)
-    return box.Get()
 
 
 def _section_bbox(shape, z):

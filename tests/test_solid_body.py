@@ -21,8 +21,6 @@ pytest.importorskip("OCP")
 
 from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
-from OCP.Bnd import Bnd_Box  # noqa: E402
-from OCP.BRepBndLib import BRepBndLib  # noqa: E402
 from OCP.BRepCheck import BRepCheck_Analyzer  # noqa: E402
 
 import gearcad  # noqa: E402
@@ -30,16 +28,10 @@ from gearcad.errors import GearError  # noqa: E402
 from gearcad.solid.body import GROOVE_DEPTH, gear_body  # noqa: E402
 from gearcad.solid.check import check_solid, solid_volume  # noqa: E402
 from gearcad.solid.measure import SectionProbe  # noqa: E402
+from tests.support.occ import bbox  # noqa: E402
 
 SECTION_LIMIT = 1e-3  # mm: the 1 micrometre
 VOLUME_REL = 1e-6
-
-
-def bbox(shape):
-    box = Bnd_Box()
-    box.SetGap(0.0)
-    BRepBndLib.AddOptimal_s(shape, box, False, False)
-    return box.Get()
 
 
 def lead(teeth, module, helix_angle):

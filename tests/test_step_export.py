@@ -13,8 +13,6 @@ import pytest
 
 pytest.importorskip("OCP")
 
-from OCP.Bnd import Bnd_Box  # noqa: E402
-from OCP.BRepBndLib import BRepBndLib  # noqa: E402
 from OCP.BRepCheck import BRepCheck_Analyzer  # noqa: E402
 from OCP.IFSelect import IFSelect_RetDone  # noqa: E402
 from OCP.STEPControl import STEPControl_Reader  # noqa: E402
@@ -27,6 +25,7 @@ from gearcad.errors import GearError  # noqa: E402
 from gearcad.solid.build import checked_solid  # noqa: E402
 from gearcad.solid.check import solid_volume  # noqa: E402
 from gearcad.solid.step import write_step  # noqa: E402
+from tests.support.occ import bbox  # noqa: E402
 
 REL = 1e-6
 
@@ -45,13 +44,6 @@ def solids(shape):
         out.append(ex.Current())
         ex.Next()
     return out
-
-
-def bbox(shape):
-    box = Bnd_Box()
-    box.SetGap(0.0)
-    BRepBndLib.AddOptimal_s(shape, box, False, False)
-    return box.Get()
 
 
 CASES = {
