@@ -234,7 +234,6 @@ class ShellBuilder:
         return mk.Edge()
 
     def _sweep_loop(self, ll: LevelLoop, z1: float, rate: float) -> LevelLoop:
-        b = self.builder
         z0, h = ll.z, z1 - ll.z
         angle1 = ll.angle + rate * h
         radius = max(float(np.max(np.hypot(*np.asarray(c.rational().poles).T)))
@@ -259,27 +258,8 @@ class ShellBuilder:
         top_edges = [self._edge(c, top_verts[i], top_verts[(i + 1) % n])
                      for i, c in enumerate(top_curves)]
         for i, e in enumerate(entries):
-            t = templates[e.key]
-            face = TopoDS_Face()
-            surface = (Geom_SurfaceOfLinearExtrusion(BRep_Tool.Curve_s(ll.edges[i], 0.0, 0.0), _DZ)
-                       if t.surface is None else _moved(t.surface, e.trsf))
-            b.MakeFace(face, surface, TOL)
-            wire = TopoDS_Wire()
-            b.MakeWire(wire)
-            j = (i + 1) % n
-            bottom_e, top_e, s0, s1 = ll.edges[i], top_edges[i], sides[i], sides[j]
-            b.Add(wire, bottom_e.Oriented(TopAbs_FORWARD))
-            b.Add(wire, s1.Oriented(TopAbs_FORWARD))
-            b.Add(wire, top_e.Oriented(TopAbs_REVERSED))
-            b.Add(wire, s0.Oriented(TopAbs_REVERSED))
-            wire.Closed(True)
-            b.Add(face, wire)
-            if t.pc_bottom is None:  # cylinder: pcurves from the edges' own (periodic) ranges
-                pcs = _cylinder_pcurves(bottom_e, top_e, rate * h, h)
-            else:
-                pcs = (t.pc_bottom, t.pc_top, t.pc_start, t.pc_end)
-            for edge, pc in zip((bottom_e, top_e, s0, s1), pcs, strict=True):
-                b.UpdateEdge(edge, pc, face, TOL)
+            face = self._lateral(templates[e.key], ll.edges[i], top_edges[i], sides[i],
+                                 sides[(i + 1) % n], rate * h, h, e.trsf)
             self.faces.append(face.Reversed() if ll.hole else face)
         return LevelLoop(ll.loop, ll.hole, angle1, z1, top_edges, top_verts)
 
