@@ -10,7 +10,8 @@ Run: .venv/bin/python benchmarks/bench_freecad.py   (needs freecadcmd: FreeCAD 0
   when it turns its gears);
 * for reference: spur, herringbone, internal ring, rack, a z=80 helical gear, a gear
   with bore, keyway and tooth chamfer, profile and lead modifications (tip relief; crowning,
-  whose teeth are lofted through the modified sections) and a cycloidal clock wheel.
+  whose teeth are lofted through the modified sections; crowned with a tip chamfer or round,
+  cut one lofted tooth sector at a time) and a cycloidal clock wheel.
 
 FreeCAD runs with PYTHONPATH at this checkout (repo root and freecad_workbench), nothing
 from the venv (FreeCAD has its own numpy 1.24).
@@ -61,6 +62,9 @@ try:
         ("spur z=20 m_n=2, crowning 0.02 (lofted)", "make_gear", {"crowning": 0.02}, 5),
         ("helical z=20 beta=15, crowning 0.02 (lofted)", "make_gear",
          {"helix_angle": 15, "crowning": 0.02}, 5),
+        ("crowned spur z=20, chamfer 0.5", "make_gear",
+         {"crowning": 0.02, "tooth_chamfer": 0.5}, 3),
+        ("crowned spur z=20, round 0.5", "make_gear", {"crowning": 0.02, "tooth_round": 0.5}, 3),
         ("cycloidal wheel z=30 m=1", "make_cycloidal_gear", {"teeth": 30, "module": 1}, 7),
     ]
     rows = []

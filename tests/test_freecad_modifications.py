@@ -54,6 +54,12 @@ CASES = {
                                                         "herringbone_gap": 4}),
     "crowned_chamfer": ("make_gear", {"teeth": 20, "module": 2, "crowning": 0.02,
                                       "tooth_chamfer": 0.5}),
+    # the lofted sector is cut and laid down z times (GearCAD.lofted.cut_external_tip_edges)
+    "crowned_round": ("make_gear", {"teeth": 20, "module": 2, "crowning": 0.02,
+                                    "tooth_round": 0.5}),
+    "crowned_helical_chamfer": ("make_gear", {"teeth": 20, "module": 2, "crowning": 0.02,
+                                              "helix_angle": 15, "helix_correction": 0.01,
+                                              "tooth_chamfer": 0.5}),
     "cycloidal_default": ("make_cycloidal_gear", {}),
     "cycloidal_wheel_helical_bore": ("make_cycloidal_gear", {"teeth": 40, "module": 0.8,
                                                              "mate_teeth": 10,

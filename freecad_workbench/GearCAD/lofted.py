@@ -133,22 +133,76 @@ def lofted_body(gear: Any) -> Part.Solid:
 def cut_external_tip_edges(body: Part.Solid, gear: Any, edge: Any, r_min: float,
                            r_max: float) -> Part.Solid:
     """The lofted body of an external gear with its tip edges chamfered or rounded at both
-    end faces: the two revolved cutter rings of :func:`GearCAD.shapes.tip_edge_tools` (the
-    B-rep backend's cutters) removed in one boolean, their seams in tooth spaces (the top
-    one turned with the helix)."""
+    end faces by the two revolved cutter rings of :func:`GearCAD.shapes.tip_edge_tools` (the
+    B-rep backend's cutters).
+
+    One tooth at a time, as :func:`GearCAD.shapes.chamfered_teeth` and the B-rep backend
+    (gearcad/solid/lofted.py) do: the sector of tooth 0 (between the middles of the spaces at
+    -pi/z and +pi/z, turned with the helix) is taken from ``body``, the rings are cut from it
+    and the chamfered sector is turned z - 1 times; the copies are sewn without their sector
+    sides, and each end gets one plane cap from the copies' rim edges (removeSplitter on the
+    whole gear cost 0.5 s). For z = 20, m = 2 crowned, the recompute took 2.6 s (chamfer) and
+    8.4 s (round) CPU with the rings against the whole body (the cutters meet every flank),
+    1.2 s and 1.6 s this way. A herringbone (whose space middle bends at the mid plane)
+    takes the one boolean."""
     from GearCAD import shapes
 
     spec = gear.spec
     b = spec.face_width
     z = spec.outline.repeats
-    turn = 0.0
+    margin = min(1.0, 0.5 * (r_max - r_min - edge.size))
+    lead = None
     if spec.helix_angle and not gear.features.herringbone:
         lead = math.pi * spec.pitch_diameter / math.tan(spec.beta)
-        turn = 360.0 * b / lead * (1 if spec.hand == "right" else -1)
-    tools = shapes.tip_edge_tools(edge, r_max, 0.0, b, internal=False,
-                                  margin=min(1.0, 0.5 * (r_max - r_min - edge.size)),
-                                  seams=(180.0 / z, 180.0 / z + turn))
-    return body.cut(tools).removeSplitter()
+    if gear.features.herringbone:
+        tools = shapes.tip_edge_tools(edge, r_max, 0.0, b, internal=False, margin=margin,
+                                      seams=(180.0 / z, 180.0 / z))
+        return body.cut(tools).removeSplitter()
+    sector = shapes._single_solid(body.common(_sector_prism(z, r_max, b, lead, spec.hand)),
+                                  "the lofted tooth sector")
+    turn = 0.0 if lead is None else 360.0 * b / lead * (1 if spec.hand == "right" else -1)
+    tools = shapes.tip_edge_tools(edge, r_max, 0.0, b, internal=False, margin=margin,
+                                  seams=(180.0, 180.0 + turn))
+    sector = shapes._single_solid(sector.cut(tools), "the chamfered lofted tooth")
+    lateral, rims = [], ([], [])
+    for f in sector.Faces:
+        if shapes._is_cap(f, 0.0) or shapes._is_cap(f, b):
+            rims[shapes._is_cap(f, b)].extend(e for e in f.Edges if not _meets_axis(e))
+        elif not any(_meets_axis(e) for e in f.Edges):  # not a sector side
+            lateral.append(f)
+    faces, ends = [], ([], [])
+    for k in range(z):  # one cap per end from the rim edges (no removeSplitter: 0.5 s)
+        for group, out in ((lateral, faces), (rims[0], ends[0]), (rims[1], ends[1])):
+            copy = Part.Compound(group).copy()
+            copy.rotate(V(0, 0, 0), V(0, 0, 1), 360.0 * k / z)
+            out.extend(copy.Faces if out is faces else copy.Edges)
+    caps = []
+    for edges in ends:
+        wire = Part.Wire(Part.__sortEdges__(edges))
+        if not wire.isClosed():
+            raise shapes.ShapeError("the chamfered lofted end curves do not close")
+        caps.append(Part.Face(wire))
+    return shapes._sewn_solid(faces + caps, "the chamfered lofted teeth")
+
+
+def _meets_axis(edge: Part.Edge) -> bool:
+    """An edge with an end on the z axis (the sector sides' edges), mm."""
+    return any(math.hypot(v.X, v.Y) < 1e-6 for v in edge.Vertexes)
+
+
+def _sector_prism(teeth: int, tip_radius: float, height: float, lead: float | None,
+                  hand: str) -> Part.Shape:
+    """The wedge z in [0, height] between the rays at -pi/z and +pi/z from the axis, well
+    beyond ``tip_radius`` (mm); swept along the helix of ``lead`` (mm per turn) if given."""
+    from GearCAD import shapes
+
+    a = math.pi / teeth
+    reach = 2.0 * tip_radius / math.cos(a) + 10.0
+    wire = Part.makePolygon([V(0, 0, 0), V(reach * math.cos(a), -reach * math.sin(a), 0),
+                             V(reach * math.cos(a), reach * math.sin(a), 0), V(0, 0, 0)])
+    if lead is None:
+        return shapes.extruded(wire, height)
+    return shapes.helical(wire, height, lead, hand == "left", tip_radius)
 
 
 def ring_around(core: Part.Solid, rim_diameter: float, height: float) -> Part.Solid:
