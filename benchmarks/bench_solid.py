@@ -68,6 +68,9 @@ TIP_EDGE_CASES = (
                                                         face_width=20, tooth_round=0.5)),
     ("internal z=60 m=1 b=10 (rim), round 0.4", dict(teeth=60, module=1, internal=True,
                                                      face_width=10, tooth_round=0.4)),
+    ("herringbone z=30 m_n=2 beta=20 b=20 gap 4, round 0.5",
+     dict(teeth=30, module=2, helix_angle=20, face_width=20, herringbone=True,
+          herringbone_gap=4, tooth_round=0.5)),
 )
 
 
@@ -106,9 +109,10 @@ def tip_edge_rows(n: int) -> list:
         body = gear_body(g)
         b = body.face_width
         new = timed(lambda g=g, body=body, b=b: cut_tip_edges(body.solid, g, b, body=body), n)
-        # the whole-body boolean takes tens of seconds on a ring: timed once there
+        # the whole-body boolean takes tens of seconds on a ring, ~10 s on the herringbone
+        # with a gap: timed once there
         whole = timed(lambda g=g, body=body, b=b: cut_tip_edges(body.solid, g, b),
-                      1 if g.spec.internal else n)
+                      1 if g.spec.internal or kw.get("herringbone_gap") else n)
         legacy = None
         if kw.get("tooth_chamfer"):
             tip = tip_extreme(g.outline)

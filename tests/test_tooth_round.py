@@ -354,6 +354,36 @@ def test_one_tooth_cut_laid_down_equals_the_whole_cut(kw):
     assert solid_volume(checked_solid(g)) > 0  # the public path (with the set screws)
 
 
+@pytest.mark.parametrize("kind, hand", [("chamfer", "right"), ("round", "left")])
+def test_herringbone_gap_one_tooth_cut_equals_the_whole_cut(kind, hand):
+    """Herringbone with a gap: the fast path (one sector stack per half, each cut by its
+    end's ring, the core's cylinder at the groove radius running on as the groove floor)
+    equals the whole-body boolean (volume within 1e-9 rel, the same exact bounding box);
+    its volume also equals the independent one: outline area x (b - gap) + the groove's
+    disc pi r_g^2 x gap, r_g = r_f - 0.25 m_n (GROOVE_DEPTH, gearcad.rack_groove: the
+    hob's run-out), minus 2 x the removed volume per end (the module's integration)."""
+    from gearcad.solid.body import gear_body
+    from gearcad.solid.check import check_solid
+    from gearcad.solid.tip_cutters import cut_tip_edges, sector_cut
+    from gearcad.tip_edges import tip_edge, tip_extreme
+    from tests.support.occ import bbox
+
+    b, gap, m, size = 8.0, 2.0, 1.0, 0.3
+    g = gearcad.Gear(teeth=20, module=m, face_width=b, helix_angle=20.0, hand=hand,
+                     herringbone=True, herringbone_gap=gap, **{f"tooth_{kind}": size})
+    body = gear_body(g)
+    edge = tip_edge(g.features)
+    fast = sector_cut(g, body, edge, tip_extreme(g.outline), 0.5)
+    assert fast is not None
+    groove_r = g.spec.reference_root_diameter / 2 - 0.25 * m
+    removed = 2 * removed_per_end(g.outline, g.spec.reference_tip_diameter / 2, size, kind)
+    expected = abs(g.outline.area()) * (b - gap) + math.pi * groove_r**2 * gap - removed
+    assert check_solid(fast, expected) == pytest.approx(expected, rel=REL)
+    whole, _ = cut_tip_edges(body.solid, g, b)  # no body: the whole-body boolean
+    assert solid_volume(fast) == pytest.approx(solid_volume(whole), rel=1e-9)
+    assert bbox(fast) == pytest.approx(bbox(whole), abs=1e-6)
+
+
 def test_printing_bottom_chamfer_replaces_the_bottom_round():
     """The printing preset's bottom chamfer (elephant's foot) takes the bottom face; the top
     keeps the round. Removed: one round end + one chamfer end (independent integration)."""

@@ -8,9 +8,10 @@ outline), so the checked volume stays independent of the boolean.
 Speed (benchmarks/bench_solid.py --tip-edges): OCC's boolean costs about the same for every
 cone/torus-flank pair, so one tooth is cut once and laid down on the others
 (:func:`sector_cut`: the body rebuilt as a core with the section features and z sewn copies
-of one tooth's sector, external and internal gears; the volume check then runs on the result
-as always). Otherwise (racks, a herringbone gap, features reaching the root, a body already
-cut) the whole body is cut, with the cone crossing the end face transversally (it continues
+of one tooth's sector, external and internal gears, herringbone gaps included: z=30 m_n=2
+beta=20 b=20 gap 4 round 14.1 s -> 1.8 s; the volume check then runs on the result as
+always). Otherwise (racks, features reaching the root, a body already cut) the whole body
+is cut, with the cone crossing the end face transversally (it continues
 ``margin`` below it) and both rings in one parallel boolean (on a z=20 m=2 spur gear 1.7 s ->
 0.7-1.2 s).
 
@@ -177,8 +178,11 @@ def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_S
     turning with the teeth; an internal gear's rim outside r_in = r_f + 0.5 m_n) and z copies
     of one tooth's sector (r_in to the outline, between the middles of the two root arcs),
     the sector cut by the rings, all faces but the shared ones sewn into one solid. None when
-    the gear does not suit (herringbone gap, features reaching r_in, a thin rim, no root arc
-    to split, or an invalid cut or sewing): the caller cuts the whole body.
+    the gear does not suit (features reaching r_in, a thin rim, no root arc to split, a
+    ring reaching past a herringbone half, or an invalid cut or sewing): the caller cuts the
+    whole body. A herringbone gap: one sector stack per half, each cut by its end's ring;
+    r_in is the groove's radius, and the core's r_in cylinder runs on through the gap as
+    the groove's floor (kept; in the halves it is shared with the sectors, dropped).
     """
     import numpy as np
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeSolid, BRepBuilderAPI_Sewing
@@ -201,13 +205,18 @@ def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_S
 
     spec, f = gear.spec, gear.features
     internal = bool(getattr(spec, "internal", False))
-    if f.herringbone and f.herringbone_gap:
-        return None
     z = gear.outline.repeats
     m = spec.normal_module
     r_f = spec.reference_root_diameter / 2
-    # r_in: where the sectors meet the core (inside the root; an internal gear's outside it)
+    # r_in: where the sectors meet the core (inside the root; an internal gear's outside it);
+    # with a herringbone gap the groove's radius (GROOVE_DEPTH m_n past the root): the core's
+    # cylinder r_in then runs on through the gap as the groove's floor
+    gap = bool(f.herringbone and f.herringbone_gap)
     r_in = r_f + 0.5 * m if internal else r_f - 0.5 * m
+    if gap:
+        from gearcad.rack_groove import GROOVE_DEPTH
+
+        r_in = r_f + GROOVE_DEPTH * m if internal else r_f - GROOVE_DEPTH * m
     plan = body.plan
     if internal and r_in > float(spec.rim_outer_diameter()) / 2 - 0.25 * m:
         return None
@@ -251,24 +260,46 @@ def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_S
     # straight prism of a spur ring's sector came out unorientable with them as circles
     form = (lambda lp: lp.for_sweep()) if rate or internal else (lambda lp: lp)
     toothed = [zn for zn in body.zones if "teeth" in zn.keys()]
-    sector_zones = [Zone(zn.z0, zn.z1, (("sector", ()),), zn.rate, zn.angle0) for zn in toothed]
-    for a, b in zip(sector_zones, sector_zones[1:], strict=False):
-        if abs(a.z1 - b.z0) > 1e-12:
-            return None
+    # runs of contiguous toothed zones (two with a herringbone gap), one sector stack each
+    runs: list[list[Zone]] = []
+    for zn in toothed:
+        piece = Zone(zn.z0, zn.z1, (("sector", ()),), zn.rate, zn.angle0)
+        if runs and abs(runs[-1][-1].z1 - zn.z0) <= 1e-12:
+            runs[-1].append(piece)
+        else:
+            runs.append([piece])
+    grooves = [zn for zn in body.zones if "groove" in zn.keys()]
+    if len(runs) != 1 + gap or bool(grooves) != gap:
+        return None
+    in_gap = [(zn.z0, zn.z1) for zn in grooves]
+    # the core: the teeth loop as the r_in arcs, continuing (straight) through the gap zones
+    core_zones = []
+    for zn in body.zones:
+        if "groove" in zn.keys():
+            zn = Zone(zn.z0, zn.z1, tuple(("teeth" if o == "groove" else o,
+                                           tuple("teeth" if h == "groove" else h for h in hs))
+                                          for o, hs in zn.regions))
+        core_zones.append(zn)
     core_loops = {"teeth": LoopDef(form(arcs), twists=True)}
     core_loops.update({k: LoopDef(v) for k, v in plan.loops.items()})
     if internal:
         from gearcad.solid.body import rim_diameter
 
         core_loops["rim"] = LoopDef(circle_loop(rim_diameter(gear) / 2))
+    b = body.face_width
+    reach = edge.size + margin  # how far a ring reaches into the part from its end face
+    if any(run[-1].z1 - run[0].z0 <= reach for run in runs):
+        return None
     try:
-        one = build_stack({"sector": LoopDef(form(sector), twists=True)}, sector_zones)
-        core = build_stack(core_loops, list(body.zones))
-        b = body.face_width
-        tools = [tip_edge_cutter(edge, tip, zf, up, internal, margin,
-                                 seam=math.pi + body.section_angle(zf))
-                 for zf, up in ((0.0, True), (b, False))]
-        one = _cut_all(one, tools, edge.parameter)
+        core = build_stack(core_loops, core_zones)
+        ones = []
+        for run in runs:
+            tools = [tip_edge_cutter(edge, tip, zf, up, internal, margin,
+                                     seam=math.pi + body.section_angle(zf))
+                     for zf, up in ((0.0, True), (b, False))
+                     if run[0].z0 - 1e-12 <= zf <= run[-1].z1 + 1e-12]
+            one = build_stack({"sector": LoopDef(form(sector), twists=True)}, run)
+            ones.append(_cut_all(one, tools, edge.parameter) if tools else one)
     except GearError:
         return None
 
@@ -288,8 +319,12 @@ def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_S
         return any(abs(math.remainder(a - s, 2 * math.pi)) < 1e-6
                    for s in (start_angle, end_angle))
 
+    def in_groove(face) -> bool:
+        zv = _face_point(face)[2]
+        return any(z0 < zv < z1 for z0, z1 in in_gap)
+
     sew = BRepBuilderAPI_Sewing(1e-6)
-    keep = [fc for fc in _faces(one) if not (on_r_in(fc) or on_side(fc))]
+    keep = [fc for one in ones for fc in _faces(one) if not (on_r_in(fc) or on_side(fc))]
     for k in range(z):
         trsf = gp_Trsf()
         trsf.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), k * step)
@@ -297,7 +332,7 @@ def sector_cut(gear, body, edge: TipEdge, tip: float, margin: float) -> TopoDS_S
         for fc in keep:
             sew.Add(fc.Moved(loc))
     for fc in _faces(core):
-        if not on_r_in(fc):
+        if not on_r_in(fc) or in_groove(fc):  # the groove's floor stays
             sew.Add(fc)
     sew.Perform()
     ex = TopExp_Explorer(sew.SewedShape(), TopAbs_SHELL)
