@@ -30,7 +30,11 @@ class FeatureProxy:
     def __init__(self, obj: Any) -> None:
         obj.Proxy = self
         self.Type = self.TYPE
-        self._busy = False
+        self._busy = True  # no change reactions while the properties are added
+        try:
+            self.ensure_properties(obj)
+        finally:
+            self._busy = False
 
     # --- recompute ---------------------------------------------------------------------------
     def build(self, obj: Any) -> tuple[Any, dict]:

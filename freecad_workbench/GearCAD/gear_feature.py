@@ -185,14 +185,6 @@ class PartProxy(FeatureProxy):
     PROPS: tuple[props.Prop, ...] = ()
     DATA: tuple = ()
 
-    def __init__(self, obj: Any) -> None:
-        super().__init__(obj)
-        self._busy = True
-        try:
-            self.ensure_properties(obj)
-        finally:
-            self._busy = False
-
     def ensure_properties(self, obj: Any) -> None:
         props.add_properties(obj, self.PROPS)
         props.add_data_properties(obj, self.DATA)

@@ -271,14 +271,6 @@ class PairProxy(FeatureProxy):
     MEMBER_TIPS = ("Name of the gear 1 feature (set by the pair).",
                    "Name of the gear 2 feature (set by the pair).")
 
-    def __init__(self, obj: Any) -> None:
-        super().__init__(obj)
-        self._busy = True
-        try:
-            self.ensure_properties(obj)
-        finally:
-            self._busy = False
-
     def ensure_properties(self, obj: Any) -> None:
         props.add_properties(obj, self.PROPS)
         props.add_data_properties(obj, self.DATA, props.GROUP_CHECKS)
