@@ -350,30 +350,20 @@ def cycloidal_spec(teeth: int, module: float, *, mate_teeth: int | None = None,
     def pick(value, default):
         return default if value is None else value
 
-    if role == "gear" or mate_teeth is None:
-        proportions = "cycloidal-1:1"
+    if role in ("gear", "wheel") or mate_teeth is None:
+        # a wheel driving a pinion of mate_teeth (BS 978-2), or a gear of a 1:1 pair
+        wheel = role == "wheel" and mate_teeth is not None
+        proportions = "bs978-2" if wheel else "cycloidal-1:1"
         s = pick(tooth_thickness_coefficient, math.pi / 2 * m_t / m)
-        d_ra = pick(addendum_rolling_diameter, d / 2)
+        d_ra = pick(addendum_rolling_diameter, m_t * mate_teeth / 2 if wheel else d / 2)
         d_rd = pick(dedendum_rolling_diameter, d / 2)
         form = pick(tip_form, "epicycloid")
         h_a = addendum_coefficient
         if h_a is None and form == "epicycloid":
             h_a = PRACTICAL_ADDENDUM_FACTOR * theoretical_addendum(teeth, m_t, d_ra, s * m) / m
         h_a = pick(h_a, 1.0)
-        h_f = pick(dedendum_coefficient, h_a + PINION_DEDENDUM_CLEARANCE)
-        rc = tip_radius_coefficient
-    elif role == "wheel":
-        proportions = "bs978-2"
-        d_mate = m_t * mate_teeth
-        s = pick(tooth_thickness_coefficient, math.pi / 2 * m_t / m)
-        d_ra = pick(addendum_rolling_diameter, d_mate / 2)
-        d_rd = pick(dedendum_rolling_diameter, d / 2)
-        form = pick(tip_form, "epicycloid")
-        h_a = addendum_coefficient
-        if h_a is None and form == "epicycloid":
-            h_a = PRACTICAL_ADDENDUM_FACTOR * theoretical_addendum(teeth, m_t, d_ra, s * m) / m
-        h_a = pick(h_a, 1.0)
-        h_f = pick(dedendum_coefficient, WHEEL_DEDENDUM)
+        h_f = pick(dedendum_coefficient,
+                   WHEEL_DEDENDUM if wheel else h_a + PINION_DEDENDUM_CLEARANCE)
         rc = tip_radius_coefficient
     else:  # pinion driven by a wheel of mate_teeth
         proportions = "bs978-2"
